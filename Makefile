@@ -1,0 +1,42 @@
+# M-DART: the two commands a newcomer needs are `make run` and `make test`.
+#
+#   make run     install what is missing, build (release), render render.png
+#   make test    install what is missing, build (checked), run every test
+#   make build   build the library, the tool and the examples (release)
+#   make clean   remove build/ and the pictures `make run` wrote
+#
+# GPRFLAGS adds gprbuild switches, e.g. `make test GPRFLAGS=-j1`.
+
+JOBS     ?= 0
+GPRBUILD := gprbuild -p -q -j$(JOBS) $(GPRFLAGS)
+RELEASE  := -XM_DART_MODE=release
+CHECKED  := -XM_DART_MODE=checked
+BIN      := build/bin
+
+.PHONY: all setup build build-checked run test examples clean
+
+all: build
+
+setup:
+	@tools/setup.sh
+
+build: setup
+	$(GPRBUILD) $(RELEASE) -P app/mdart.gpr
+	$(GPRBUILD) $(RELEASE) -P examples/examples.gpr
+
+build-checked: setup
+	$(GPRBUILD) $(CHECKED) -P app/mdart.gpr
+	$(GPRBUILD) $(CHECKED) -P tests/tests.gpr
+
+run: build
+	$(BIN)/release/mdart render -o render.png
+	@echo "wrote render.png"
+
+test: build-checked
+	M_DART_BIN=$(BIN)/checked/mdart $(BIN)/checked/test_main
+
+examples: build
+	cd build && ../$(BIN)/release/ch07_sphere_tracer && ../$(BIN)/release/ch09_sampling
+
+clean:
+	rm -rf build render.png
