@@ -1,4 +1,6 @@
 with M_Dart.Math3D.Tests;
+with M_Dart.Colors.Tests;
+with M_Dart.Random.Tests;
 
 package body All_Suites is
 
@@ -7,6 +9,8 @@ package body All_Suites is
         new AUnit.Test_Suites.Test_Suite;
    begin
       Result.Add_Test (M_Dart.Math3D.Tests.Suite);
+      Result.Add_Test (M_Dart.Colors.Tests.Suite);
+      Result.Add_Test (M_Dart.Random.Tests.Suite);
       return Result;
    end Suite;
 

@@ -49,6 +49,11 @@ package body Test_Support is
       AUnit.Assertions.Assert (Condition, Message);
    end Assert;
 
+   Big : LARGE_FLOAT := LARGE_FLOAT'Last with Volatile, Export;
+
+   function Infinity return LARGE_FLOAT is (Big * 2.0);
+   function NaN return LARGE_FLOAT is (Infinity - Infinity);
+
    function Make (Seed : Interfaces.Unsigned_64) return Random_Source is
      (State => Seed);
 

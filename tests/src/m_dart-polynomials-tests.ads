@@ -1,0 +1,8 @@
+with AUnit.Test_Suites;
+
+--  Tests of M_Dart.Polynomials: quadratic roots worked by hand, including
+--  the cancellation-prone case and every degenerate branch.
+
+package M_Dart.Polynomials.Tests is
+   function Suite return AUnit.Test_Suites.Access_Test_Suite;
+end M_Dart.Polynomials.Tests;
