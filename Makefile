@@ -33,6 +33,8 @@ run: build
 	@echo "wrote render.png"
 
 test: build-checked
+	$(GPRBUILD) -P examples/book_names/book_names.gpr
+	$(BIN)/book_names > build/book_names.txt || { cat build/book_names.txt; exit 1; }
 	M_DART_BIN=$(BIN)/checked/mdart $(BIN)/checked/test_main
 
 examples: build

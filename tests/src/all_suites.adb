@@ -1,4 +1,7 @@
 with M_Dart.Math3D.Tests;
+with M_Dart.Matrices.Tests;
+with M_Dart.Transformations.Tests;
+with M_Dart.Polynomials.Tests;
 with M_Dart.Colors.Tests;
 with M_Dart.Random.Tests;
 
@@ -9,6 +12,9 @@ package body All_Suites is
         new AUnit.Test_Suites.Test_Suite;
    begin
       Result.Add_Test (M_Dart.Math3D.Tests.Suite);
+      Result.Add_Test (M_Dart.Matrices.Tests.Suite);
+      Result.Add_Test (M_Dart.Transformations.Tests.Suite);
+      Result.Add_Test (M_Dart.Polynomials.Tests.Suite);
       Result.Add_Test (M_Dart.Colors.Tests.Suite);
       Result.Add_Test (M_Dart.Random.Tests.Suite);
       return Result;

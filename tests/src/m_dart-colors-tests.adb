@@ -29,7 +29,7 @@ package body M_Dart.Colors.Tests is
       Assert_Near (Max_Component (A), 2.0, 0.0, "max component");
       Assert (Nearly_Equal (Clamp (A), (0.5, 0.25, 1.0), 0.0), "clamp");
       Assert (Is_Black (Black) and then not Is_Black (A), "Is_Black");
-      Assert (not Is_Finite ((0.0, Infinity, 0.0)),
+      Assert (not Is_Finite ((0.0, Positive_Infinity, 0.0)),
               "infinity is not finite");
    end Test_Arithmetic;
 
@@ -77,7 +77,7 @@ package body M_Dart.Colors.Tests is
    begin
       Assert (To_Byte (1.0) = 255 and then To_Byte (2.0) = 255, "top");
       Assert (To_Byte (-0.5) = 0, "bottom");
-      Assert (To_Byte (NaN) = 0, "NaN is black");
+      Assert (To_Byte (Quiet_NaN) = 0, "Quiet_NaN is black");
       Assert (To_Byte (100.4 / 255.0) = 100, "rounds down below .5");
       Assert (To_Byte (100.6 / 255.0) = 101, "rounds up above .5");
       for Code in Byte loop
@@ -103,7 +103,7 @@ package body M_Dart.Colors.Tests is
       Assert_Near (Tone_Map (C, ACES).B, 0.0, 0.0, "ACES at 0");
       Assert_Near (Tone_Map (Gray (1.0E6), ACES).R, 1.0, 0.0,
                    "ACES saturates at 1");
-      Assert_Near (Tone_Map (Gray (Infinity), Reinhard).R, 1.0,
+      Assert_Near (Tone_Map (Gray (Positive_Infinity), Reinhard).R, 1.0,
                    1.0E-15, "infinite radiance maps to white");
       Assert_Near (Tone_Map (Gray (-2.0), Reinhard).R, 0.0, 0.0,
                    "negative maps to 0");

@@ -51,8 +51,8 @@ package body Test_Support is
 
    Big : LARGE_FLOAT := LARGE_FLOAT'Last with Volatile, Export;
 
-   function Infinity return LARGE_FLOAT is (Big * 2.0);
-   function NaN return LARGE_FLOAT is (Infinity - Infinity);
+   function Positive_Infinity return LARGE_FLOAT is (Big * 2.0);
+   function Quiet_NaN return LARGE_FLOAT is (Positive_Infinity - Positive_Infinity);
 
    function Make (Seed : Interfaces.Unsigned_64) return Random_Source is
      (State => Seed);

@@ -25,9 +25,9 @@ package Test_Support is
    procedure Assert (Condition : Boolean; Message : String);
    --  AUnit's Assert, under a short name.
 
-   function Infinity return LARGE_FLOAT;
-   function NaN return LARGE_FLOAT;
-   --  IEEE +infinity and a quiet NaN, made at run time (a static expression
+   function Positive_Infinity return LARGE_FLOAT;
+   function Quiet_NaN return LARGE_FLOAT;
+   --  IEEE +infinity and a quiet Quiet_NaN, made at run time (a static expression
    --  that overflows is illegal Ada).
 
    type Random_Source is private;

@@ -1,0 +1,192 @@
+with Ada.Directories;
+with Ada.Strings.Fixed;
+with Ada.Text_IO;
+with AUnit.Test_Cases;   use AUnit.Test_Cases;
+with GNAT.OS_Lib;
+with M_Dart.Colors;
+with M_Dart.Graphics.Image_Canvases;
+with M_Dart.Images;      use M_Dart.Images;
+with M_Dart.Images.PNG;
+with M_Dart.Sphere_Tracer;
+with M_Dart.StdTypes;    use M_Dart.StdTypes;
+with Test_Support;       use Test_Support;
+
+package body Mdart_Cli_Tests is
+
+   use AUnit.Test_Cases.Registration;
+
+   type Case_Type is new Test_Case with null record;
+   type Case_Access is access all Case_Type;
+   overriding procedure Register_Tests (T : in out Case_Type);
+   overriding function Name (T : Case_Type) return AUnit.Message_String is
+     (AUnit.Format ("mdart tool"));
+
+   type Run_Result is record
+      Status : Integer;
+      Output : String (1 .. 4096);
+      Length : Natural;
+   end record;
+
+   function Run (Arguments : String) return Run_Result is
+      Args    : GNAT.OS_Lib.Argument_List_Access :=
+        GNAT.OS_Lib.Argument_String_To_List (Arguments);
+      Log     : constant String := Scratch ("cli-output.txt");
+      Success : Boolean;
+      Code    : Integer;
+      Result  : Run_Result := (Status => -1, Output => [others => ' '],
+                               Length => 0);
+   begin
+      GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
+                         Err_To_Out => True);
+      GNAT.OS_Lib.Free (Args);
+      Assert (Success, "could not run " & Tool_Path);
+      Result.Status := Code;
+      declare
+         File : Ada.Text_IO.File_Type;
+      begin
+         Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
+         while not Ada.Text_IO.End_Of_File (File)
+           and then Result.Length < 3000
+         loop
+            declare
+               Line : constant String := Ada.Text_IO.Get_Line (File);
+               Last : constant Natural :=
+                 Natural'Min (Result.Length + Line'Length + 1, 4096);
+            begin
+               Result.Output (Result.Length + 1 .. Last) :=
+                 (Line & ASCII.LF) (1 .. Last - Result.Length);
+               Result.Length := Last;
+            end;
+         end loop;
+         Ada.Text_IO.Close (File);
+      end;
+      return Result;
+   end Run;
+
+   function Text (R : Run_Result) return String is
+     (R.Output (1 .. R.Length));
+
+   function Contains (R : Run_Result; Part : String) return Boolean is
+     (Ada.Strings.Fixed.Index (Text (R), Part) > 0);
+
+   function Lines (R : Run_Result) return Natural is
+     (Ada.Strings.Fixed.Count (Text (R), [1 => ASCII.LF]));
+
+   procedure Test_Version_And_Help (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      R : Run_Result := Run ("--version");
+   begin
+      Assert (R.Status = 0, "--version exits 0");
+      Assert (Contains (R, "mdart 0."), "--version prints the version: "
+              & Text (R));
+      R := Run ("--help");
+      Assert (R.Status = 0 and then Contains (R, "render"),
+              "--help exits 0 and names render");
+      R := Run ("render --help");
+      Assert (R.Status = 0 and then Contains (R, "--resolution"),
+              "render --help lists --resolution: " & Text (R));
+   end Test_Version_And_Help;
+
+   procedure Test_Bad_Use (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      procedure Expect_2 (Arguments, Words : String) is
+         R : constant Run_Result := Run (Arguments);
+      begin
+         Assert (R.Status = 2, "'" & Arguments & "' must exit 2, got"
+                 & R.Status'Image & ": " & Text (R));
+         Assert (Lines (R) = 1, "'" & Arguments & "': one line expected: "
+                 & Text (R));
+         Assert (Contains (R, Words), "'" & Arguments & "': message should"
+                 & " say '" & Words & "': " & Text (R));
+      end Expect_2;
+   begin
+      Expect_2 ("frobnicate", "unknown command");
+      Expect_2 ("render --no-such-option", "--no-such-option");
+      Expect_2 ("render --resolution 0x10", "between 1 and");
+      Expect_2 ("render --resolution banana", "expected WxH");
+      Expect_2 ("render --spp -3", "positive");
+      Expect_2 ("render --tone-map sepia", "clamp, reinhard or aces");
+      declare
+         R : constant Run_Result := Run ("");
+      begin
+         Assert (R.Status = 2, "no arguments: exit 2");
+      end;
+   end Test_Bad_Use;
+
+   procedure Test_Bad_Output (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      R : Run_Result :=
+        Run ("render --resolution 8x6 -o build/no/such/folder/x.png");
+   begin
+      Assert (R.Status = 1, "unwritable output: exit 1, got"
+              & R.Status'Image & ": " & Text (R));
+      Assert (Lines (R) = 1 and then Contains (R, "error"),
+              "one error line: " & Text (R));
+      Assert (not Ada.Directories.Exists ("build/no/such/folder/x.png"),
+              "no file");
+      R := Run ("render --resolution 8x6 -o " & Scratch ("x.xyz"));
+      Assert (R.Status = 1 and then Contains (R, "unknown picture format"),
+              "unknown extension: exit 1 with a message: " & Text (R));
+      Assert (not Ada.Directories.Exists (Scratch ("x.xyz")), "no file");
+   end Test_Bad_Output;
+
+   procedure Test_Render (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Path   : constant String := Scratch ("cli-render.png");
+      R      : Run_Result;
+      Canvas : M_Dart.Graphics.Image_Canvases.Image_Canvas;
+   begin
+      if Ada.Directories.Exists (Path) then
+         Ada.Directories.Delete_File (Path);
+      end if;
+      R := Run ("render --resolution 40x30 --spp 4 --quiet -o " & Path);
+      Assert (R.Status = 0, "render exits 0: " & Text (R));
+      Assert (Ada.Directories.Exists (Path), "render writes the file");
+      --  The tool must draw the default scene exactly as the library does.
+      Canvas.Initialize (40, 30);
+      M_Dart.Sphere_Tracer.Render
+        (M_Dart.Sphere_Tracer.Default_Scene,
+         M_Dart.Sphere_Tracer.Default_Camera (40.0 / 30.0), Canvas,
+         Samples_Per_Pixel => 4, Seed => 1);
+      declare
+         Got  : constant Byte_Raster := M_Dart.Images.PNG.Read (Path);
+         Want : constant Byte_Raster :=
+           To_Raster (Canvas.Picture, M_Dart.Colors.Default_Display);
+      begin
+         Assert (Got.Width = 40 and then Got.Height = 30
+                 and then Got.Channels = 3, "40 x 30 RGB picture");
+         for Y in 0 .. 29 loop
+            for X in 0 .. 39 loop
+               for C in 1 .. 3 loop
+                  Assert (Got.Sample (X, Y, C) = Want.Sample (X, Y, C),
+                          "pixel" & X'Image & Y'Image & " differs");
+               end loop;
+            end loop;
+         end loop;
+      end;
+      Assert (not Ada.Directories.Exists
+                (Path & ".part" & GNAT.OS_Lib.Pid_To_Integer
+                   (GNAT.OS_Lib.Current_Process_Id)'Image),
+              "no temporary file left");
+   end Test_Render;
+
+   overriding procedure Register_Tests (T : in out Case_Type) is
+   begin
+      Register_Routine (T, Test_Version_And_Help'Access, "--version, --help");
+      Register_Routine (T, Test_Bad_Use'Access,
+                        "bad command-line use: one line, exit 2");
+      Register_Routine (T, Test_Bad_Output'Access,
+                        "bad output: exit 1, no file");
+      Register_Routine (T, Test_Render'Access,
+                        "render writes the default scene");
+   end Register_Tests;
+
+   function Suite return AUnit.Test_Suites.Access_Test_Suite is
+      Result : constant AUnit.Test_Suites.Access_Test_Suite :=
+        new AUnit.Test_Suites.Test_Suite;
+   begin
+      Result.Add_Test (Case_Access'(new Case_Type));
+      return Result;
+   end Suite;
+
+end Mdart_Cli_Tests;
