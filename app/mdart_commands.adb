@@ -5,7 +5,7 @@ with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
 with Interfaces.C;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
-with GNATCOLL.Strings;
+with GNATCOLL.Strings;     use GNATCOLL.Strings;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
 with M_Dart.Images;
@@ -28,7 +28,7 @@ package body Mdart_Commands is
       X : constant Natural := Ada.Strings.Fixed.Index (Text, "x");
    begin
       if X = 0 then
-         raise Opt_Parse_Error with "--resolution: expected WxH, e.g."
+         raise Opt_Parse_Error with "expected WxH, e.g."
            & " 640x480, got '" & Text & "'";
       end if;
       declare
@@ -36,14 +36,14 @@ package body Mdart_Commands is
          H : constant Integer := Integer'Value (Text (X + 1 .. Text'Last));
       begin
          if W not in 1 .. Max_Side or else H not in 1 .. Max_Side then
-            raise Opt_Parse_Error with "--resolution: width and height must"
+            raise Opt_Parse_Error with "width and height must"
               & " be between 1 and" & Max_Side'Image & ", got '" & Text & "'";
          end if;
          return (W, H);
       end;
    exception
       when Constraint_Error =>
-         raise Opt_Parse_Error with "--resolution: expected WxH, e.g."
+         raise Opt_Parse_Error with "expected WxH, e.g."
            & " 640x480, got '" & Text & "'";
    end To_Resolution;
 
@@ -150,30 +150,56 @@ package body Mdart_Commands is
       end return;
    end Arguments_After_Command;
 
+   function Parse
+     (Parser : in out Argument_Parser; Parsed : out Parsed_Arguments)
+      return Boolean
+   is
+      Arguments : constant XString_Array := Arguments_After_Command;
+      Wants_Help : Boolean := False;
+      OK         : Boolean;
+   begin
+      for A of Arguments loop
+         Wants_Help := Wants_Help or else A = "--help" or else A = "-h";
+      end loop;
+      --  Opt_Parse prints its one-line complaint on the current output:
+      --  send it to standard error, but leave --help on standard output.
+      if not Wants_Help then
+         Set_Output (Standard_Error);
+      end if;
+      OK := Parser.Parse (Arguments, Parsed);
+      Set_Output (Standard_Output);
+      return OK;
+   end Parse;
+   --  Parse the arguments after the command word; on a mistake, one line on
+   --  standard error and False.
+
    function Render return Status is
       use Render_Options;
       use M_Dart;
+      Parsed : Parsed_Arguments;
    begin
-      if not Parser.Parse (Arguments_After_Command) then
+      if not Parse (Parser, Parsed) then
          return 2;
       end if;
 
       declare
-         Path   : constant String := To_String (Output.Get);
-         Res    : constant Resolution := Size.Get;
+         Path   : constant String := To_String (Output.Get (Parsed));
+         Res    : constant Resolution := Size.Get (Parsed);
          Canvas : Graphics.File_Canvases.File_Canvas;
          Scene  : constant Sphere_Tracer.Scene := Sphere_Tracer.Default_Scene;
       begin
          Canvas.Initialize
            (Res.Width, Res.Height, Path,
-            Transform     => (Exposure => Exposure.Get, Mapper => Tone.Get),
-            Show_Progress => not Quiet.Get and then Stderr_Is_Terminal);
+            Transform     => (Exposure => Exposure.Get (Parsed),
+                              Mapper   => Tone.Get (Parsed)),
+            Show_Progress =>
+              not Quiet.Get (Parsed) and then Stderr_Is_Terminal);
          Sphere_Tracer.Render
            (Scene, Sphere_Tracer.Default_Camera
                      (LARGE_FLOAT (Res.Width) / LARGE_FLOAT (Res.Height)),
             Canvas,
-            Samples_Per_Pixel => Samples.Get,
-            Seed              => Random.Unsigned_64 (Seed.Get));
+            Samples_Per_Pixel => Samples.Get (Parsed),
+            Seed              => Random.Unsigned_64 (Seed.Get (Parsed)));
          Canvas.Finish;
          return 0;
       end;

@@ -593,7 +593,6 @@ package body M_Dart.Images.PNG is
                function Inflate (Into : in out Byte_Array) return Offset is
                   Used, Last : Offset;
                begin
-                  Next_Chunk;
                   ZLib.Transcode (Coder, Data (In_Next .. In_Last), Used,
                                   Into, Last, GNATCOLL.Coders.No_Flush);
                   In_Next := Used + 1;
@@ -603,30 +602,33 @@ package body M_Dart.Images.PNG is
                   when E : ZLib.ZLib_Error =>
                      if In_Next > In_Last then
                         Fail (Chunk, "the compressed image data is"
-                              & " truncated (too little image data)");
+                              & " truncated");
                      else
                         Fail (Chunk, "corrupt compressed image data (zlib: "
                               & Ada.Exceptions.Exception_Message (E) & ")");
                      end if;
                end Inflate;
-               --  Decompress what fits into Into; the index of the last
-               --  byte written (Into'First - 1 if none).
+               --  Decompress what fits into Into from the current IDAT
+               --  chunk; the index of the last byte written (Into'First - 1
+               --  if none).
 
                procedure Fill (From, To : Offset) is
                   Done : Offset := From - 1;
-                  Last : Offset;
+                  Last, Before : Offset;
                begin
                   while Done < To loop
                      if Ended then
                         Fail (Chunk, "too little image data: the compressed"
                               & " stream ends early");
                      end if;
+                     Next_Chunk;
+                     Before := In_Next;
                      Last := Inflate (Rows.Data (Done + 1 .. To));
-                     if Last = Done and then not Ended
-                       and then In_Next > In_Last
+                     if Last = Done and then In_Next = Before
+                       and then not Ended
                      then
                         Fail (Chunk, "the compressed image data is"
-                              & " truncated (too little image data)");
+                              & " truncated");
                      end if;
                      Done := Last;
                   end loop;
@@ -635,15 +637,17 @@ package body M_Dart.Images.PNG is
 
                procedure Check_End is
                   Extra : Byte_Array (1 .. 1);
-                  Last  : Offset;
+                  Last, Before : Offset;
                begin
                   while not Ended loop
+                     Next_Chunk;
+                     Before := In_Next;
                      Last := Inflate (Extra);
                      if Last = 1 then
                         Fail (Chunk, "too much image data for a"
                               & Width'Image & " x" & Height'Image
                               & " image");
-                     elsif not Ended and then In_Next > In_Last then
+                     elsif In_Next = Before and then not Ended then
                         Fail (Chunk, "the compressed image data is"
                               & " truncated (no end of stream)");
                      end if;

@@ -80,11 +80,32 @@ package body M_Dart.Matrices is
 
       A      : Matrix4 := M;         --  reduced to the identity ...
       Result : Matrix4 := Identity;  --  ... while this becomes M⁻¹
-      Limit  : constant LARGE_FLOAT := Singular_Threshold * Max_Abs (M);
+      Scale  : LARGE_FLOAT;
+      Limit  : LARGE_FLOAT;
       Pivot_Row : Index;
       Pivot, Factor, Swap : LARGE_FLOAT;
    begin
-      if Determinant (M) = 0.0 then
+      if not (for all E of M => E = E and then abs E <= LARGE_FLOAT'Last)
+      then
+         Fail ("an element is not finite");
+      end if;
+
+      Scale := Max_Abs (M);
+      if Scale = 0.0 then
+         Fail ("zero matrix");
+      end if;
+      Limit := Singular_Threshold * Scale;
+
+      --  The exact test det = 0, on M scaled by a power of two so that its
+      --  largest element is in [0.5, 1): the scaling is exact (it keeps
+      --  an integer matrix's determinant exactly 0), and a tiny but
+      --  invertible matrix (1E-90 · I) does not underflow to det 0.
+      if Determinant
+           ([for I in Index =>
+               [for J in Index =>
+                  LARGE_FLOAT'Scaling
+                    (M (I, J), -LARGE_FLOAT'Exponent (Scale))]]) = 0.0
+      then
          Fail ("determinant is 0");
       end if;
 

@@ -67,9 +67,11 @@ package M_Dart.Matrices is
    function Inverse (M : Matrix4) return Matrix4;
    --  The inverse M⁻¹ (M·M⁻¹ = M⁻¹·M = Identity up to rounding), by
    --  Gauss-Jordan elimination with partial pivoting.  Raises
-   --  Singular_Matrix, with a message giving the matrix, when Determinant
-   --  (M) is exactly 0 or when a pivot is below Singular_Threshold relative
-   --  to the largest element (see there).
+   --  Singular_Matrix, with a message giving the reason and the matrix,
+   --  when an element is infinite or NaN, when the determinant is exactly 0
+   --  (computed on M scaled by a power of two, so that it neither loses
+   --  exactness nor underflows for a tiny matrix), or when a pivot is below
+   --  Singular_Threshold relative to the largest element (see there).
 
    function Nearly_Equal
      (Left, Right : Matrix4; Tolerance : LARGE_FLOAT := 1.0E-9)

@@ -1,5 +1,4 @@
 with Ada.Numerics.Generic_Elementary_Functions;
-with M_Dart.Polynomials;
 
 package body M_Dart.Sphere_Tracer is
 
@@ -11,25 +10,46 @@ package body M_Dart.Sphere_Tracer is
       return Boolean
    is
       O      : constant Vector3D := To_Vector (R.Origin);
-      A      : constant LARGE_FLOAT := Length_Squared (R.Direction);
-      Half_B : constant LARGE_FLOAT := O * R.Direction;
+      D      : constant Vector3D := R.Direction;
+      A      : constant LARGE_FLOAT := Length_Squared (D);
+      Half_B : constant LARGE_FLOAT := O * D;
       C      : constant LARGE_FLOAT := Length_Squared (O) - 1.0;
-      Roots  : Polynomials.Root_Array;
-      Count  : Natural;
+      --  The quadratic A t² + 2 Half_B t + C = 0.  Its quarter discriminant
+      --  Half_B² − A·C cancels catastrophically when the ray starts far
+      --  away; the same value is A (1 − |L|²), L being the point of the
+      --  ray's line nearest the centre, and that form loses nothing
+      --  (Haines et al., "Precision Improvements for Ray/Sphere
+      --  Intersection", Ray Tracing Gems, 2019).
+      L      : constant Vector3D := O - D * (Half_B / A);
+      Disc   : constant LARGE_FLOAT := A * (1.0 - Length_Squared (L));
+      Q      : LARGE_FLOAT;
+      Near, Far : LARGE_FLOAT;
    begin
       T := T_Max;
       --  The early bail-out of the book: no real root, no hit, and no
       --  square root taken.
-      if Half_B * Half_B - A * C < 0.0 then
+      if Disc < 0.0 then
          return False;
       end if;
-      Polynomials.Solve_Quadratic (A, 2.0 * Half_B, C, Roots, Count);
-      for I in 1 .. Count loop
-         if Roots (I) > T_Min and then Roots (I) < T_Max then
-            T := Roots (I);
-            return True;
-         end if;
-      end loop;
+      --  The two roots without subtracting nearly equal numbers: q has the
+      --  sign of −Half_B, and the roots are q / A and C / q.
+      Q := -(Half_B + (if Half_B >= 0.0 then 1.0 else -1.0)
+                      * Elementary.Sqrt (Disc));
+      if Q = 0.0 then
+         --  Half_B = 0 and a tangent ray: the double root 0.
+         Near := 0.0;
+         Far := 0.0;
+      else
+         Near := LARGE_FLOAT'Min (Q / A, C / Q);
+         Far := LARGE_FLOAT'Max (Q / A, C / Q);
+      end if;
+      if Near > T_Min and then Near < T_Max then
+         T := Near;
+         return True;
+      elsif Far > T_Min and then Far < T_Max then
+         T := Far;
+         return True;
+      end if;
       return False;
    end Intersect_Unit_Sphere;
 
@@ -63,7 +83,8 @@ package body M_Dart.Sphere_Tracer is
          Hit.Point := Point_At (R, T);
          Hit.Normal := Normalize (Apply (S.Placement, N));
          Hit.UV := ConstructPoint2D
-           (0.5 + Elementary.Arctan (GetX (P), GetZ (P)) * MyPI2_Inv,
+           ((if GetX (P) = 0.0 and then GetZ (P) = 0.0 then 0.5
+             else 0.5 + Elementary.Arctan (GetX (P), GetZ (P)) * MyPI2_Inv),
             Elementary.Arccos
               (LARGE_FLOAT'Max (-1.0, LARGE_FLOAT'Min (1.0, -GetY (P))))
             * MyPI_Inv);
@@ -217,7 +238,7 @@ package body M_Dart.Sphere_Tracer is
                                ConstructPoint3D (-0.6, -0.6, 1.3)),
                        (0.8, 0.8, 0.8))],
               Light => (Position  => ConstructPoint3D (-4.0, 6.0, 6.0),
-                        Intensity => Gray (280.0)),
+                        Intensity => Gray (220.0)),
               Ambient => (0.08, 0.09, 0.12),
               Background => (0.30, 0.42, 0.62),
               Shadows => True);

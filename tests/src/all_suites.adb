@@ -4,6 +4,9 @@ with M_Dart.Transformations.Tests;
 with M_Dart.Polynomials.Tests;
 with M_Dart.Colors.Tests;
 with M_Dart.Random.Tests;
+with M_Dart.Sampling_Demonstration.Tests;
+with M_Dart.Sphere_Tracer.Tests;
+with Mdart_Cli_Tests;
 
 package body All_Suites is
 
@@ -17,6 +20,9 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Polynomials.Tests.Suite);
       Result.Add_Test (M_Dart.Colors.Tests.Suite);
       Result.Add_Test (M_Dart.Random.Tests.Suite);
+      Result.Add_Test (M_Dart.Sampling_Demonstration.Tests.Suite);
+      Result.Add_Test (M_Dart.Sphere_Tracer.Tests.Suite);
+      Result.Add_Test (Mdart_Cli_Tests.Suite);
       return Result;
    end Suite;
 

@@ -237,6 +237,17 @@ package body M_Dart.Matrices.Tests is
       --  element, above the threshold 1E-14) is inverted, not refused.
       Assert_Near (Inverse (Tiny_Pivot) (4, 4), 2.0 ** 43, Exact,
                    "1 / 2⁻⁴³");
+      --  A tiny matrix is not singular: det (1E-90 · B) = 35E-360
+      --  underflows to 0, but (1E-90 · B)⁻¹ = 1E90 · B⁻¹ is fine.
+      Assert_Near
+        (1.0E-90 * Inverse (1.0E-90 * B),
+         [[-0.2, 0.0,        0.4,        0.0],
+          [0.0,  -1.0 / 7.0, 0.0,        2.0 / 7.0],
+          [0.6,  0.0,        -0.2,       0.0],
+          [0.0,  4.0 / 7.0,  0.0,        -1.0 / 7.0]], 1.0E-15,
+         "(1E-90 · B)⁻¹ = 1E90 · B⁻¹");
+      Assert_Near (Inverse (2.0 ** 600 * C), 2.0 ** (-600) * Inverse (C),
+                   Exact, "(2⁶⁰⁰ · C)⁻¹ = 2⁻⁶⁰⁰ · C⁻¹");
    end Test_Inverse;
 
    procedure Assert_Singular (M : Matrix4; Message : String) is
@@ -262,8 +273,19 @@ package body M_Dart.Matrices.Tests is
 
    procedure Test_Singular (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
+      Source : Random_Source := Make (1);
+      Zero_Value : LARGE_FLOAT;
+      Infinite, Not_A_Number : Matrix4 := Identity;
    begin
+      --  0.0 drawn at run time (uniform in [0, 0)), so that 1 / 0 and 0 / 0
+      --  are computed, not folded.
+      Uniform (Source, 0.0, 0.0, Zero_Value);
+      Infinite (2, 3) := 1.0 / Zero_Value;
+      Not_A_Number (4, 1) := Zero_Value / Zero_Value;
+      Assert_Singular (Infinite, "an infinite element");
+      Assert_Singular (Not_A_Number, "a NaN element");
       Assert_Singular (A, "1 .. 16 (det 0)");
+      Assert_Singular (2.0 ** (-600) * A, "2⁻⁶⁰⁰ · (1 .. 16)");
       Assert_Singular (Zero, "the zero matrix");
       Assert_Singular
         ([[1.0, 2.0, 3.0, 4.0],

@@ -96,6 +96,8 @@ package body M_Dart.Polynomials.Tests is
       Check (1.0, 0.0, 1.0, None, 0, Exact, "t² + 1");
       --  D = 4 - 4·1·2 = -4 < 0.
       Check (1.0, 2.0, 2.0, None, 0, Exact, "t² + 2t + 2");
+      --  D = 1/4 - 4·(1/8) = -1/4: only just negative.
+      Check (1.0, 0.5, 0.125, None, 0, Exact, "t² + t/2 + 1/8");
       --  D = 0: (t - 1)² has the double root 1, returned once.
       Check (1.0, -2.0, 1.0, [1.0, 0.0, 0.0, 0.0], 1, Exact, "(t - 1)²");
       --  D = 144 - 4·4·9 = 0: (2t + 3)², root -3/2.

@@ -159,7 +159,7 @@ package body M_Dart.Sphere_Tracer.Tests is
       --  direction normalized, t changes by the factor |D'|.
       M     : constant Transformation := Placement;
       R     : constant Ray :=
-        Make_Ray (P (0.1, 0.4, 6.0), Normalize (V (0.05, -0.3, -1.0)));
+        Make_Ray (P (0.1, 0.4, 6.0), Normalize (V (0.05, -0.1, -1.0)));
       Local : constant Ray :=
         Make_Ray (Apply_Inverse (M, R.Origin),
                   Apply_Inverse (M, R.Direction));

@@ -284,6 +284,10 @@ package body M_Dart.Transformations.Tests is
       --  (1, 2, 1.5, 1) -> (1, 2, 1, 0.5), divided by 0.5: (2, 4, 2).
       Assert_Near (Apply_Inverse (Persp, P (1.0, 2.0, 1.5)),
                    P (2.0, 4.0, 2.0), Exact, "and back");
+      --  (1, 2, 0, 1) -> (1, 2, 1, 0): w = 0, a point at infinity, is
+      --  returned undivided.
+      Assert_Near (Apply (Persp, P (1.0, 2.0, 0.0)), P (1.0, 2.0, 1.0),
+                   Exact, "w = 0 is not divided by");
       --  2·I maps (x, y, z, 1) to (2x, 2y, 2z, 2): the same point.
       Assert_Near (Apply (Double, P (1.0, 2.0, 3.0)), P (1.0, 2.0, 3.0),
                    Exact, "homogeneous 2·I is the identity on points");

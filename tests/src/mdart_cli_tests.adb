@@ -1,6 +1,8 @@
 with Ada.Directories;
 with Ada.Strings.Fixed;
+with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
+with Interfaces;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with GNAT.OS_Lib;
 with M_Dart.Colors;
@@ -14,6 +16,7 @@ with Test_Support;       use Test_Support;
 package body Mdart_Cli_Tests is
 
    use AUnit.Test_Cases.Registration;
+   use type Interfaces.Unsigned_8;
 
    type Case_Type is new Test_Case with null record;
    type Case_Access is access all Case_Type;
@@ -23,9 +26,9 @@ package body Mdart_Cli_Tests is
 
    type Run_Result is record
       Status : Integer;
-      Output : String (1 .. 4096);
-      Length : Natural;
+      Output : Unbounded_String;
    end record;
+   --  The exit status of a run of the tool and everything it printed.
 
    function Run (Arguments : String) return Run_Result is
       Args    : GNAT.OS_Lib.Argument_List_Access :=
@@ -33,38 +36,23 @@ package body Mdart_Cli_Tests is
       Log     : constant String := Scratch ("cli-output.txt");
       Success : Boolean;
       Code    : Integer;
-      Result  : Run_Result := (Status => -1, Output => [others => ' '],
-                               Length => 0);
+      Result  : Run_Result;
+      File    : Ada.Text_IO.File_Type;
    begin
       GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
                          Err_To_Out => True);
       GNAT.OS_Lib.Free (Args);
       Assert (Success, "could not run " & Tool_Path);
       Result.Status := Code;
-      declare
-         File : Ada.Text_IO.File_Type;
-      begin
-         Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
-         while not Ada.Text_IO.End_Of_File (File)
-           and then Result.Length < 3000
-         loop
-            declare
-               Line : constant String := Ada.Text_IO.Get_Line (File);
-               Last : constant Natural :=
-                 Natural'Min (Result.Length + Line'Length + 1, 4096);
-            begin
-               Result.Output (Result.Length + 1 .. Last) :=
-                 (Line & ASCII.LF) (1 .. Last - Result.Length);
-               Result.Length := Last;
-            end;
-         end loop;
-         Ada.Text_IO.Close (File);
-      end;
+      Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
+      while not Ada.Text_IO.End_Of_File (File) loop
+         Append (Result.Output, Ada.Text_IO.Get_Line (File) & ASCII.LF);
+      end loop;
+      Ada.Text_IO.Close (File);
       return Result;
    end Run;
 
-   function Text (R : Run_Result) return String is
-     (R.Output (1 .. R.Length));
+   function Text (R : Run_Result) return String is (To_String (R.Output));
 
    function Contains (R : Run_Result; Part : String) return Boolean is
      (Ada.Strings.Fixed.Index (Text (R), Part) > 0);

@@ -1,0 +1,112 @@
+with Ada.Characters.Handling;
+with M_Dart.Images.HDR;
+with M_Dart.Images.PFM;
+with M_Dart.Images.PNG;
+with M_Dart.Images.PPM;
+
+package body M_Dart.Images.Files is
+
+   type Format is (PNG_File, PPM_File, PFM_File, HDR_File, Unknown);
+
+   function Extension (Path : String) return String is
+   begin
+      for I in reverse Path'Range loop
+         exit when Path (I) in '/' | '\';
+         if Path (I) = '.' then
+            return Ada.Characters.Handling.To_Lower (Path (I .. Path'Last));
+         end if;
+      end loop;
+      return "";
+   end Extension;
+   --  ".ext" in lower case, "" when the file name has no dot.
+
+   function Format_Of (Path : String) return Format is
+      Ext : constant String := Extension (Path);
+   begin
+      if Ext = ".png" then
+         return PNG_File;
+      elsif Ext in ".ppm" | ".pgm" | ".pbm" | ".pnm" then
+         return PPM_File;
+      elsif Ext = ".pfm" then
+         return PFM_File;
+      elsif Ext = ".hdr" then
+         return HDR_File;
+      else
+         return Unknown;
+      end if;
+   end Format_Of;
+
+   function Is_Supported_Output (Path : String) return Boolean is
+     (Format_Of (Path) /= Unknown
+      and then Extension (Path) not in ".pgm" | ".pbm" | ".pnm");
+
+   function Is_Supported_Input (Path : String) return Boolean is
+     (Format_Of (Path) /= Unknown);
+
+   function Unknown_Message (Path : String) return String is
+     (if Extension (Path) = ""
+      then Path & ": no file extension to tell the picture format"
+           & " (use .png, .ppm, .pfm or .hdr)"
+      else Path & ": unknown picture format '" & Extension (Path)
+           & "' (use .png, .ppm, .pfm or .hdr)");
+
+   function Exposed
+     (Img : Image'Class; Stops : LARGE_FLOAT) return Image
+   is
+   begin
+      if Stops = 0.0 then
+         return Image (Img);
+      end if;
+      return Result : Image := Create (Img.Width, Img.Height) do
+         for Y in 0 .. Img.Height - 1 loop
+            for X in 0 .. Img.Width - 1 loop
+               Result.Set (X, Y, Colors.Expose (Img.Get (X, Y), Stops));
+            end loop;
+         end loop;
+      end return;
+   end Exposed;
+   --  Img with the exposure applied, the linear values otherwise intact.
+
+   procedure Write
+     (Img       : Image'Class;
+      Path      : String;
+      Transform : Colors.Display_Transform := Colors.Default_Display) is
+   begin
+      if not Is_Supported_Output (Path) then
+         raise Output_Error with Unknown_Message (Path);
+      elsif Img.Width = 0 or else Img.Height = 0 then
+         raise Output_Error with Path & ": cannot write an empty"
+           & Natural'Image (Img.Width) & " x" & Natural'Image (Img.Height)
+           & " picture";
+      end if;
+      case Format_Of (Path) is
+         when PNG_File =>
+            PNG.Write (To_Raster (Img, Transform), Path);
+         when PPM_File =>
+            PPM.Write (To_Raster (Img, Transform), Path);
+         when PFM_File =>
+            PFM.Write (Exposed (Img, Transform.Exposure), Path);
+         when HDR_File =>
+            HDR.Write (Exposed (Img, Transform.Exposure), Path);
+         when Unknown =>
+            raise Program_Error;
+      end case;
+   end Write;
+
+   function Read (Path : String) return Image is
+   begin
+      case Format_Of (Path) is
+         when PNG_File =>
+            return To_Image (PNG.Read (Path));
+         when PPM_File =>
+            return To_Image (PPM.Read (Path));
+         when PFM_File =>
+            return PFM.Read (Path);
+         when HDR_File =>
+            return HDR.Read (Path);
+         when Unknown =>
+            raise Format_Error with Unknown_Message (Path);
+      end case;
+   end Read;
+
+end M_Dart.Images.Files;
