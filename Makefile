@@ -3,6 +3,8 @@
 #   make run     install what is missing, build (release), render render.png
 #   make test    install what is missing, build (checked), run every test
 #   make build   build the library, the tool and the examples (release)
+#   make examples  run the chapter examples in build/
+#   make images  remake the pictures of docs/images with the tool and examples
 #   make clean   remove build/ and the pictures `make run` wrote
 #
 # GPRFLAGS adds gprbuild switches, e.g. `make test GPRFLAGS=-j1`.
@@ -13,7 +15,7 @@ RELEASE  := -XM_DART_MODE=release
 CHECKED  := -XM_DART_MODE=checked
 BIN      := build/bin
 
-.PHONY: all setup build build-checked run test examples clean
+.PHONY: all setup build build-checked run test examples images clean
 
 all: build
 
@@ -39,6 +41,11 @@ test: build-checked
 
 examples: build
 	cd build && ../$(BIN)/release/ch07_sphere_tracer && ../$(BIN)/release/ch09_sampling
+
+# The pictures of docs/images, made by the tool and the examples themselves.
+images: build
+	$(BIN)/release/mdart render -q -o docs/images/default.png
+	cd docs/images && ../../$(BIN)/release/ch07_sphere_tracer && ../../$(BIN)/release/ch09_sampling
 
 clean:
 	rm -rf build render.png

@@ -7,6 +7,11 @@ with M_Dart.Random.Tests;
 with M_Dart.Sampling_Demonstration.Tests;
 with M_Dart.Sphere_Tracer.Tests;
 with Mdart_Cli_Tests;
+with M_Dart.Images.PNG.Tests;
+with M_Dart.Images.PPM.Tests;
+with M_Dart.Images.PFM.Tests;
+with M_Dart.Images.HDR.Tests;
+with M_Dart.Images.Files.Tests;
 
 package body All_Suites is
 
@@ -23,6 +28,11 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Sampling_Demonstration.Tests.Suite);
       Result.Add_Test (M_Dart.Sphere_Tracer.Tests.Suite);
       Result.Add_Test (Mdart_Cli_Tests.Suite);
+      Result.Add_Test (M_Dart.Images.PNG.Tests.Suite);
+      Result.Add_Test (M_Dart.Images.PPM.Tests.Suite);
+      Result.Add_Test (M_Dart.Images.PFM.Tests.Suite);
+      Result.Add_Test (M_Dart.Images.HDR.Tests.Suite);
+      Result.Add_Test (M_Dart.Images.Files.Tests.Suite);
       return Result;
    end Suite;
 
