@@ -8,17 +8,21 @@ package body M_Dart.Images.Files is
 
    type Format is (PNG_File, PPM_File, PFM_File, HDR_File, Unknown);
 
-   function Extension (Path : String) return String is
+   function Written_Extension (Path : String) return String is
    begin
       for I in reverse Path'Range loop
          exit when Path (I) in '/' | '\';
          if Path (I) = '.' then
-            return Ada.Characters.Handling.To_Lower (Path (I .. Path'Last));
+            return Path (I .. Path'Last);
          end if;
       end loop;
       return "";
-   end Extension;
-   --  ".ext" in lower case, "" when the file name has no dot.
+   end Written_Extension;
+   --  ".ext" as Path spells it, "" when the file name has no dot.
+
+   function Extension (Path : String) return String is
+     (Ada.Characters.Handling.To_Lower (Written_Extension (Path)));
+   --  ".ext" in lower case.
 
    function Format_Of (Path : String) return Format is
       Ext : constant String := Extension (Path);
@@ -47,7 +51,7 @@ package body M_Dart.Images.Files is
      (if Extension (Path) = ""
       then Path & ": no file extension to tell the picture format"
            & " (use .png, .ppm, .pfm or .hdr)"
-      else Path & ": unknown picture format '" & Extension (Path)
+      else Path & ": unknown picture format '" & Written_Extension (Path)
            & "' (use .png, .ppm, .pfm or .hdr)");
 
    function Exposed

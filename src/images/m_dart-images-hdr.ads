@@ -5,8 +5,9 @@
 --  for each of R, G, B and a shared exponent byte.
 --
 --  RGBE holds about 8 significant bits per pixel: a component is stored to
---  within 1/256 of the pixel's largest component.  Negative components and
---  NaNs are written as 0; components are limited to 1.0E38.
+--  within half a mantissa step, about 1/256 (at worst 1/255) of the pixel's
+--  largest component.  Negative components and NaNs are written as 0;
+--  components are limited to 1.0E38.
 
 package M_Dart.Images.HDR is
 
@@ -32,8 +33,11 @@ package M_Dart.Images.HDR is
    --  old-style run-length encoded.  The orientations -Y/+Y H -X/+X W are
    --  read (the rows and columns flipped as they say); column-major ones
    --  (+X ... first) are refused.  A pixel (m_r, m_g, m_b, e) decodes to
-   --  m · 2^(e − 136), e = 0 to black.  Format_Error, naming Name, the byte
-   --  offset and the fault, for anything malformed or truncated.
+   --  m · 2^(e − 136), e = 0 to black.  A size of more than 1024 pixels
+   --  for each byte of pixel data is refused before allocating (the
+   --  encodings reach about 16, or 64 for old-style runs; only chained
+   --  old-style counts could go further).  Format_Error, naming Name, the
+   --  byte offset and the fault, for anything malformed or truncated.
 
    function Read (Path : String) return Image;
    --  Decode (Read_File (Path), Path).

@@ -8,8 +8,10 @@ package body M_Dart.Images.PFM is
    subtype Offset is Stream_Element_Offset;
    subtype Unsigned_32 is Interfaces.Unsigned_32;
 
-   function To_Bits is new Ada.Unchecked_Conversion (SMALL_FLOAT, Unsigned_32);
-   function To_Float is new Ada.Unchecked_Conversion (Unsigned_32, SMALL_FLOAT);
+   function To_Bits is new Ada.Unchecked_Conversion
+     (SMALL_FLOAT, Unsigned_32);
+   function To_Float is new Ada.Unchecked_Conversion
+     (Unsigned_32, SMALL_FLOAT);
 
    function Decimal (N : Long_Long_Integer) return String is
       S : constant String := N'Image;

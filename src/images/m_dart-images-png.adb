@@ -134,7 +134,8 @@ package body M_Dart.Images.PNG is
          end if;
          ZLib.Transcode
            (Coder, Raw (In_First .. Raw'Last), In_Last,
-            Out_Buf (Out_Last + 1 .. Out_Buf'Last), Last, GNATCOLL.Coders.Finish);
+            Out_Buf (Out_Last + 1 .. Out_Buf'Last), Last,
+            GNATCOLL.Coders.Finish);
          In_First := In_Last + 1;
          Out_Last := Last;
          exit when ZLib.Finished (Coder);
@@ -664,7 +665,8 @@ package body M_Dart.Images.PNG is
                         null;
                      when 1 =>
                         for I in Step + 1 .. Count loop
-                           Buf (Cur + I) := Buf (Cur + I) + Buf (Cur + I - Step);
+                           Buf (Cur + I) :=
+                             Buf (Cur + I) + Buf (Cur + I - Step);
                         end loop;
                      when 2 =>
                         if Row > 0 then

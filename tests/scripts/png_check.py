@@ -44,7 +44,8 @@ def chunks(data):
         if pos + 12 + length > len(data):
             raise Invalid("byte %d: chunk %r runs past the end" % (pos, kind))
         content = data[pos + 8:pos + 8 + length]
-        (stored,) = struct.unpack(">I", data[pos + 8 + length:pos + 12 + length])
+        crc_at = pos + 8 + length
+        (stored,) = struct.unpack(">I", data[crc_at:crc_at + 4])
         computed = zlib.crc32(kind + content) & 0xFFFFFFFF
         if stored != computed:
             raise Invalid("byte %d: chunk %r CRC mismatch (stored %08x, "

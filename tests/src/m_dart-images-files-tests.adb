@@ -89,7 +89,8 @@ package body M_Dart.Images.Files.Tests is
       Check ("files-d.Pfm", "PF" & ASCII.LF);
       Check ("files-e.hdr", "#?RADIANCE");
       Check ("files-f.HDR", "#?RADIANCE");
-      Assert (Is_Supported_Output ("a.png") and then Is_Supported_Output ("B.PPM")
+      Assert (Is_Supported_Output ("a.png")
+              and then Is_Supported_Output ("B.PPM")
               and then Is_Supported_Output ("dir/c.Pfm")
               and then Is_Supported_Output ("d.hdr"),
               "the four output formats");
@@ -99,7 +100,8 @@ package body M_Dart.Images.Files.Tests is
               and then not Is_Supported_Output ("a.pgm")
               and then not Is_Supported_Output (""),
               "unsupported outputs");
-      Assert (Is_Supported_Input ("a.pgm") and then Is_Supported_Input ("b.PNM")
+      Assert (Is_Supported_Input ("a.pgm")
+              and then Is_Supported_Input ("b.PNM")
               and then Is_Supported_Input ("c.pbm")
               and then not Is_Supported_Input ("d.tga"),
               "inputs");

@@ -120,7 +120,8 @@ package body M_Dart.Images.PNG.Tests is
      (BE32 (Content'Length) & To_Bytes (Kind) & Content
       & BE32 (CRC32 (To_Bytes (Kind) & Content)));
 
-   PNG_Signature : constant Byte_Array (1 .. 8) := [137, 80, 78, 71, 13, 10, 26, 10];
+   PNG_Signature : constant Byte_Array (1 .. 8) :=
+     [137, 80, 78, 71, 13, 10, 26, 10];
 
    function Header
      (W, H : Unsigned_32; Depth, Color : Stream_Element;
