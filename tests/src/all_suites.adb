@@ -1,3 +1,4 @@
+with M_Dart.StdTypes.Tests;
 with M_Dart.Math3D.Tests;
 with M_Dart.Matrices.Tests;
 with M_Dart.Transformations.Tests;
@@ -19,6 +20,7 @@ package body All_Suites is
       Result : constant AUnit.Test_Suites.Access_Test_Suite :=
         new AUnit.Test_Suites.Test_Suite;
    begin
+      Result.Add_Test (M_Dart.StdTypes.Tests.Suite);
       Result.Add_Test (M_Dart.Math3D.Tests.Suite);
       Result.Add_Test (M_Dart.Matrices.Tests.Suite);
       Result.Add_Test (M_Dart.Transformations.Tests.Suite);
