@@ -10,8 +10,12 @@ with M_Dart.Rays;     use M_Dart.Rays;
 
 package M_Dart.Cameras is
 
-   type Pinhole_Camera is private;
-   --  A perspective (pinhole) camera: every ray starts at the eye.
+   type Perspective_Camera is private;
+   --  A perspective camera: a pinhole (every ray starts at the eye) when its
+   --  aperture is 0, else a thin lens with depth of field.
+
+   subtype Pinhole_Camera is Perspective_Camera;
+   --  The name of chapter 7, where the aperture is always 0.
 
    function Look_At
      (Position : Point3D;
@@ -27,6 +31,14 @@ package M_Dart.Cameras is
    --  not parallel to it).  Fov is the vertical field of view in degrees;
    --  Aspect is width / height of the image.
 
+   function Thin_Lens
+     (Camera         : Perspective_Camera;
+      Aperture       : LARGE_FLOAT;
+      Focus_Distance : LARGE_FLOAT) return Perspective_Camera
+     with Pre => Aperture >= 0.0 and then Focus_Distance > 0.0;
+   --  The same camera with a lens of radius Aperture (scene units) focused
+   --  at Focus_Distance along the view direction.  Aperture 0 is a pinhole.
+
    Default_Position : constant Point3D  := ConstructPoint3D (0.0, 0.0, 5.0);
    Default_Target   : constant Point3D  := Origin;
    Default_Up       : constant Vector3D := ConstructVector3D (0.0, 1.0, 0.0);
@@ -36,14 +48,25 @@ package M_Dart.Cameras is
 
    function Generate_Ray (Camera : Pinhole_Camera; U, V : LARGE_FLOAT)
      return Ray with Inline;
-   --  The ray through film point (U, V), with a unit direction.
+   --  The ray through film point (U, V) from the centre of the lens, with a
+   --  unit direction.
+
+   function Generate_Ray
+     (Camera : Pinhole_Camera; U, V : LARGE_FLOAT; Lens_U, Lens_V : LARGE_FLOAT)
+      return Ray;
+   --  The ray through film point (U, V) from the point of the lens given by
+   --  the unit-square sample (Lens_U, Lens_V), mapped to the lens disk by
+   --  Shirley and Chiu's concentric mapping; for a pinhole the same as the
+   --  ray from the centre.
+
+   function Aperture (Camera : Perspective_Camera) return LARGE_FLOAT;
 
    function Eye (Camera : Pinhole_Camera) return Point3D;
    --  The camera's position.
 
 private
 
-   type Pinhole_Camera is record
+   type Perspective_Camera is record
       Eye        : Point3D;
       Forward    : Vector3D;
       --  Unit vector towards the target.
@@ -52,8 +75,12 @@ private
       Half_Width, Half_Height : LARGE_FLOAT;
       --  tan (fov / 2) · aspect and tan (fov / 2): the image plane at
       --  distance 1 spans [-Half_Width, Half_Width] × [-Half_Height, ...].
+      Lens_Radius    : LARGE_FLOAT := 0.0;
+      Focus_Distance : LARGE_FLOAT := 1.0;
    end record;
 
-   function Eye (Camera : Pinhole_Camera) return Point3D is (Camera.Eye);
+   function Eye (Camera : Perspective_Camera) return Point3D is (Camera.Eye);
+   function Aperture (Camera : Perspective_Camera) return LARGE_FLOAT is
+     (Camera.Lens_Radius);
 
 end M_Dart.Cameras;

@@ -1,4 +1,5 @@
 with Ada.Characters.Handling;
+with M_Dart.Images.Codecs;
 with M_Dart.Images.HDR;
 with M_Dart.Images.PFM;
 with M_Dart.Images.PNG;
@@ -7,6 +8,8 @@ with M_Dart.Images.PPM;
 package body M_Dart.Images.Files is
 
    type Format is (PNG_File, PPM_File, PFM_File, HDR_File, Unknown);
+   subtype Known_Format is Format range PNG_File .. HDR_File;
+   --  The formats that can be read and written.
 
    function Written_Extension (Path : String) return String is
    begin
@@ -40,9 +43,14 @@ package body M_Dart.Images.Files is
       end if;
    end Format_Of;
 
+   function Output_Format_Of (Path : String) return Format is
+     (if Extension (Path) in ".pgm" | ".pbm" | ".pnm" then Unknown
+      else Format_Of (Path));
+   --  The format Write uses for Path: Unknown also for the Netpbm
+   --  extensions that are only read.
+
    function Is_Supported_Output (Path : String) return Boolean is
-     (Format_Of (Path) /= Unknown
-      and then Extension (Path) not in ".pgm" | ".pbm" | ".pnm");
+     (Output_Format_Of (Path) /= Unknown);
 
    function Is_Supported_Input (Path : String) return Boolean is
      (Format_Of (Path) /= Unknown);
@@ -74,16 +82,15 @@ package body M_Dart.Images.Files is
    procedure Write
      (Img       : Image'Class;
       Path      : String;
-      Transform : Colors.Display_Transform := Colors.Default_Display) is
+      Transform : Colors.Display_Transform := Colors.Default_Display)
+   is
+      Kind : constant Format := Output_Format_Of (Path);
    begin
-      if not Is_Supported_Output (Path) then
+      if Kind not in Known_Format then
          raise Output_Error with Unknown_Message (Path);
-      elsif Img.Width = 0 or else Img.Height = 0 then
-         raise Output_Error with Path & ": cannot write an empty"
-           & Natural'Image (Img.Width) & " x" & Natural'Image (Img.Height)
-           & " picture";
       end if;
-      case Format_Of (Path) is
+      Codecs.Check_Not_Empty (Img, Path);
+      case Known_Format'(Kind) is
          when PNG_File =>
             PNG.Write (To_Raster (Img, Transform), Path);
          when PPM_File =>
@@ -92,8 +99,6 @@ package body M_Dart.Images.Files is
             PFM.Write (Exposed (Img, Transform.Exposure), Path);
          when HDR_File =>
             HDR.Write (Exposed (Img, Transform.Exposure), Path);
-         when Unknown =>
-            raise Program_Error;
       end case;
    end Write;
 

@@ -1,26 +1,8 @@
-with Ada.Finalization;
-with Ada.Unchecked_Deallocation;
+with M_Dart.Images.Codecs; use M_Dart.Images.Codecs;
 
 package body M_Dart.Images.HDR is
 
    use Ada.Streams;
-
-   subtype Offset is Stream_Element_Offset;
-
-   type Byte_Array_Access is access Byte_Array;
-   procedure Free is new Ada.Unchecked_Deallocation
-     (Byte_Array, Byte_Array_Access);
-
-   type Buffer is new Ada.Finalization.Limited_Controlled with record
-      Data : Byte_Array_Access;
-   end record;
-   --  A heap buffer freed when it goes out of scope, normally or not.
-   overriding procedure Finalize (B : in out Buffer);
-
-   overriding procedure Finalize (B : in out Buffer) is
-   begin
-      Free (B.Data);
-   end Finalize;
 
    Largest  : constant := 1.0E38;
    --  Components are limited to this: its exponent byte is 255.
@@ -35,22 +17,6 @@ package body M_Dart.Images.HDR is
    --  More than this many pixels for each byte of pixel data is refused as
    --  corrupt before allocating: the encodings reach at most about 16
    --  (new-style runs) or 64 (old-style runs without chained counts).
-
-   function Decimal (N : Long_Long_Integer) return String is
-      S : constant String := N'Image;
-   begin
-      return (if S (S'First) = ' ' then S (S'First + 1 .. S'Last) else S);
-   end Decimal;
-   --  N in decimal, without the leading space of 'Image.
-
-   function To_Bytes (S : String) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. S'Length) do
-         for I in S'Range loop
-            B (Offset (I - S'First + 1)) := Character'Pos (S (I));
-         end loop;
-      end return;
-   end To_Bytes;
 
    type Exponent_Table is array (Stream_Element) of SMALL_FLOAT;
 
@@ -196,11 +162,7 @@ package body M_Dart.Images.HDR is
 
    procedure Write (Img : Image'Class; Path : String) is
    begin
-      if Img.Width = 0 or else Img.Height = 0 then
-         raise Output_Error with Path & ": cannot write an empty"
-           & Natural'Image (Img.Width) & " x" & Natural'Image (Img.Height)
-           & " picture";
-      end if;
+      Check_Not_Empty (Img, Path);
       Write_File_Atomically (Path, Encode (Img));
    end Write;
 
@@ -210,13 +172,8 @@ package body M_Dart.Images.HDR is
 
    function Decode (Data : Byte_Array; Name : String) return Image is
 
-      procedure Fail (At_Index : Offset; What : String) with No_Return;
-      procedure Fail (At_Index : Offset; What : String) is
-      begin
-         raise Format_Error with Name & ": byte "
-           & Decimal (Long_Long_Integer (At_Index - Data'First))
-           & ": " & What;
-      end Fail;
+      procedure Fail is new Failure (Name, Data'First);
+      --  Format_Error naming Name and the byte offset of At_Index in Data.
 
       P : Offset := Data'First;
       --  The next byte to read.
@@ -240,12 +197,7 @@ package body M_Dart.Images.HDR is
          if Last >= From and then Data (Last) = 13 then
             Last := Last - 1;  --  A CR LF line end.
          end if;
-         return S : String (1 .. Natural (Offset'Max (0, Last - From + 1)))
-         do
-            for I in S'Range loop
-               S (I) := Character'Val (Data (From + Offset (I) - 1));
-            end loop;
-         end return;
+         return To_String (Data (From .. Last));
       end Text;
       --  Data (From .. To) as text, without a trailing CR.
 

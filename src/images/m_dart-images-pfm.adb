@@ -1,11 +1,11 @@
 with Ada.Unchecked_Conversion;
+with M_Dart.Images.Codecs; use M_Dart.Images.Codecs;
 
 package body M_Dart.Images.PFM is
 
    use Ada.Streams;
    use type Interfaces.Unsigned_32;
 
-   subtype Offset is Stream_Element_Offset;
    subtype Unsigned_32 is Interfaces.Unsigned_32;
 
    function To_Bits is new Ada.Unchecked_Conversion
@@ -13,40 +13,20 @@ package body M_Dart.Images.PFM is
    function To_Float is new Ada.Unchecked_Conversion
      (Unsigned_32, SMALL_FLOAT);
 
-   function Decimal (N : Long_Long_Integer) return String is
-      S : constant String := N'Image;
-   begin
-      return (if S (S'First) = ' ' then S (S'First + 1 .. S'Last) else S);
-   end Decimal;
-   --  N in decimal, without the leading space of 'Image.
-
-   function Is_Space (B : Stream_Element) return Boolean is
-     (B in 9 .. 13 | 32);
-
-   function Is_Digit (B : Stream_Element) return Boolean is
-     (B in Character'Pos ('0') .. Character'Pos ('9'));
-
-   function Shown (B : Stream_Element) return String is
-     (if B in 33 .. 126 then "'" & Character'Val (B) & "'"
-      else "byte" & B'Image);
-   --  A byte as an error message shows it.
-
    ------------
    -- Encode --
    ------------
 
    function Encode (Img : Image'Class) return Byte_Array is
-      Header : constant String :=
-        "PF" & ASCII.LF & Decimal (Long_Long_Integer (Img.W)) & " "
-        & Decimal (Long_Long_Integer (Img.H)) & ASCII.LF & "-1.0" & ASCII.LF;
+      Header : constant Byte_Array :=
+        To_Bytes ("PF" & ASCII.LF & Decimal (Long_Long_Integer (Img.W)) & " "
+                  & Decimal (Long_Long_Integer (Img.H)) & ASCII.LF & "-1.0"
+                  & ASCII.LF);
       Row    : constant Offset := 12 * Offset (Img.W);
    begin
       return Result : Byte_Array (1 .. Header'Length + Row * Offset (Img.H))
       do
-         for I in Header'Range loop
-            Result (Offset (I - Header'First + 1)) :=
-              Character'Pos (Header (I));
-         end loop;
+         Result (1 .. Header'Length) := Header;
          for Y in 0 .. Img.H - 1 loop
             declare
                --  The file stores the bottom row first.
@@ -70,11 +50,7 @@ package body M_Dart.Images.PFM is
 
    procedure Write (Img : Image'Class; Path : String) is
    begin
-      if Img.Width = 0 or else Img.Height = 0 then
-         raise Output_Error with Path & ": cannot write an empty"
-           & Natural'Image (Img.Width) & " x" & Natural'Image (Img.Height)
-           & " picture";
-      end if;
+      Check_Not_Empty (Img, Path);
       Write_File_Atomically (Path, Encode (Img));
    end Write;
 
@@ -84,13 +60,8 @@ package body M_Dart.Images.PFM is
 
    function Decode (Data : Byte_Array; Name : String) return Image is
 
-      procedure Fail (At_Index : Offset; What : String) with No_Return;
-      procedure Fail (At_Index : Offset; What : String) is
-      begin
-         raise Format_Error with Name & ": byte "
-           & Decimal (Long_Long_Integer (At_Index - Data'First))
-           & ": " & What;
-      end Fail;
+      procedure Fail is new Failure (Name, Data'First);
+      --  Format_Error naming Name and the byte offset of At_Index in Data.
 
       P : Offset := Data'First + 2;
       --  The next byte to read.

@@ -1,8 +1,7 @@
 with Ada.Exceptions;
-with Ada.Finalization;
-with Ada.Unchecked_Deallocation;
 with GNATCOLL.Coders.ZLib;
 with GNATCOLL.Coders.ZLib.Thin;
+with M_Dart.Images.Codecs; use M_Dart.Images.Codecs;
 
 package body M_Dart.Images.PNG is
 
@@ -11,23 +10,7 @@ package body M_Dart.Images.PNG is
 
    package ZLib renames GNATCOLL.Coders.ZLib;
 
-   subtype Offset is Stream_Element_Offset;
    subtype Unsigned_32 is Interfaces.Unsigned_32;
-
-   type Byte_Array_Access is access Byte_Array;
-   procedure Free is new Ada.Unchecked_Deallocation
-     (Byte_Array, Byte_Array_Access);
-
-   type Buffer is new Ada.Finalization.Limited_Controlled with record
-      Data : Byte_Array_Access;
-   end record;
-   --  A heap buffer freed when it goes out of scope, normally or not.
-   overriding procedure Finalize (B : in out Buffer);
-
-   overriding procedure Finalize (B : in out Buffer) is
-   begin
-      Free (B.Data);
-   end Finalize;
 
    Signature : constant Byte_Array (1 .. 8) :=
      [137, 80, 78, 71, 13, 10, 26, 10];
@@ -35,13 +18,6 @@ package body M_Dart.Images.PNG is
    Max_Chunk_Length : constant := 2 ** 31 - 1;
    IDAT_Size        : constant := 2 ** 16;
    --  The encoder's largest IDAT chunk.
-
-   function Decimal (N : Offset) return String is
-      S : constant String := N'Image;
-   begin
-      return (if S (S'First) = ' ' then S (S'First + 1 .. S'Last) else S);
-   end Decimal;
-   --  N in decimal, without the leading space of 'Image.
 
    function CRC (Data : Byte_Array) return Unsigned_32 is
       use GNATCOLL.Coders.ZLib.Thin;
@@ -72,24 +48,6 @@ package body M_Dart.Images.PNG is
         Stream_Element (Interfaces.Shift_Right (Value, 8) and 255);
       Data (At_Index + 3) := Stream_Element (Value and 255);
    end Put_32;
-
-   function To_Bytes (S : String) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. S'Length) do
-         for I in S'Range loop
-            B (Offset (I - S'First + 1)) := Character'Pos (S (I));
-         end loop;
-      end return;
-   end To_Bytes;
-
-   function To_String (B : Byte_Array) return String is
-   begin
-      return S : String (1 .. B'Length) do
-         for I in B'Range loop
-            S (Integer (I - B'First + 1)) := Character'Val (B (I));
-         end loop;
-      end return;
-   end To_String;
 
    --  The Paeth predictor of the PNG specification, section 9.4.
    function Paeth_Predictor (A, B, C : Stream_Element) return Stream_Element
@@ -291,11 +249,7 @@ package body M_Dart.Images.PNG is
      (R : Byte_Raster'Class; Path : String;
       Filter : Filter_Choice := Adaptive) is
    begin
-      if R.Width = 0 or else R.Height = 0 then
-         raise Output_Error with Path & ": cannot write an empty"
-           & Natural'Image (R.Width) & " x" & Natural'Image (R.Height)
-           & " picture";
-      end if;
+      Check_Not_Empty (R, Path);
       Write_File_Atomically (Path, Encode (R, Filter));
    end Write;
 
@@ -319,12 +273,8 @@ package body M_Dart.Images.PNG is
 
    function Decode (Data : Byte_Array; Name : String) return Byte_Raster is
 
-      procedure Fail (At_Index : Offset; What : String) with No_Return;
-      procedure Fail (At_Index : Offset; What : String) is
-      begin
-         raise Format_Error with Name & ": byte "
-           & Decimal (At_Index - Data'First) & ": " & What;
-      end Fail;
+      procedure Fail is new Failure (Name, Data'First);
+      --  Format_Error naming Name and the byte offset of At_Index in Data.
 
       function Is_Letter (B : Stream_Element) return Boolean is
         (B in 65 .. 90 | 97 .. 122);
@@ -553,9 +503,9 @@ package body M_Dart.Images.PNG is
          --  Deflate cannot compress more than 1032 to 1: refuse a claimed
          --  size the data cannot hold before allocating anything.
          if Expected > 1032 * IDAT_Total + 1024 then
-            Fail (First_IDAT, Decimal (IDAT_Total) & " bytes of compressed"
-                  & " data cannot hold a" & Width'Image & " x"
-                  & Height'Image & " image (truncated?)");
+            Fail (First_IDAT, Decimal (Long_Long_Integer (IDAT_Total))
+                  & " bytes of compressed data cannot hold a" & Width'Image
+                  & " x" & Height'Image & " image (truncated?)");
          end if;
 
          return R : constant Byte_Raster :=

@@ -1,27 +1,8 @@
+with M_Dart.Images.Codecs; use M_Dart.Images.Codecs;
+
 package body M_Dart.Images.PPM is
 
    use Ada.Streams;
-
-   subtype Offset is Stream_Element_Offset;
-
-   function Decimal (N : Long_Long_Integer) return String is
-      S : constant String := N'Image;
-   begin
-      return (if S (S'First) = ' ' then S (S'First + 1 .. S'Last) else S);
-   end Decimal;
-   --  N in decimal, without the leading space of 'Image.
-
-   function Is_Space (B : Stream_Element) return Boolean is
-     (B in 9 .. 13 | 32);
-   --  Netpbm's whitespace: blank, TAB, CR, LF, VT, FF.
-
-   function Is_Digit (B : Stream_Element) return Boolean is
-     (B in Character'Pos ('0') .. Character'Pos ('9'));
-
-   function Shown (B : Stream_Element) return String is
-     (if B in 33 .. 126 then "'" & Character'Val (B) & "'"
-      else "byte" & B'Image);
-   --  A byte as an error message shows it.
 
    ------------
    -- Encode --
@@ -32,19 +13,17 @@ package body M_Dart.Images.PPM is
    is
       Gray   : constant Boolean := R.C <= 2;
       Out_C  : constant Natural := (if Gray and Keep_Gray then 1 else 3);
-      Header : constant String :=
-        (if Out_C = 1 then "P5" else "P6") & ASCII.LF
-        & Decimal (Long_Long_Integer (R.W)) & " "
-        & Decimal (Long_Long_Integer (R.H)) & ASCII.LF & "255" & ASCII.LF;
+      Header : constant Byte_Array :=
+        To_Bytes ((if Out_C = 1 then "P5" else "P6") & ASCII.LF
+                  & Decimal (Long_Long_Integer (R.W)) & " "
+                  & Decimal (Long_Long_Integer (R.H)) & ASCII.LF & "255"
+                  & ASCII.LF);
       Pixels : constant Offset := Offset (R.W) * Offset (R.H);
    begin
       return Result : Byte_Array
                         (1 .. Header'Length + Pixels * Offset (Out_C))
       do
-         for I in Header'Range loop
-            Result (Offset (I - Header'First + 1)) :=
-              Character'Pos (Header (I));
-         end loop;
+         Result (1 .. Header'Length) := Header;
          declare
             Next : Offset := Header'Length + 1;
             Base : Natural;
@@ -65,11 +44,7 @@ package body M_Dart.Images.PPM is
    procedure Write
      (R : Byte_Raster'Class; Path : String; Keep_Gray : Boolean := True) is
    begin
-      if R.Width = 0 or else R.Height = 0 then
-         raise Output_Error with Path & ": cannot write an empty"
-           & Natural'Image (R.Width) & " x" & Natural'Image (R.Height)
-           & " picture";
-      end if;
+      Check_Not_Empty (R, Path);
       Write_File_Atomically (Path, Encode (R, Keep_Gray));
    end Write;
 
@@ -79,13 +54,8 @@ package body M_Dart.Images.PPM is
 
    function Decode (Data : Byte_Array; Name : String) return Byte_Raster is
 
-      procedure Fail (At_Index : Offset; What : String) with No_Return;
-      procedure Fail (At_Index : Offset; What : String) is
-      begin
-         raise Format_Error with Name & ": byte "
-           & Decimal (Long_Long_Integer (At_Index - Data'First))
-           & ": " & What;
-      end Fail;
+      procedure Fail is new Failure (Name, Data'First);
+      --  Format_Error naming Name and the byte offset of At_Index in Data.
 
       P : Offset := Data'First;
       --  The next byte to read.

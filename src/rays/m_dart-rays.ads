@@ -28,17 +28,37 @@ package M_Dart.Rays is
    --  The smallest t accepted for rays that leave a surface, so that a
    --  shadow or reflected ray does not hit the surface it starts on.
 
+   subtype Material_Id is Natural;
+   --  A material of the scene, by its index in the scene's material table
+   --  (M_Dart.Scenes).  No_Material: the object has none of its own and
+   --  takes its parent's (a CSG, group or instance), else the default.
+   No_Material : constant Material_Id := 0;
+
    type Hit_Record is record
-      T      : LARGE_FLOAT := Infinity;
+      T                : LARGE_FLOAT := Infinity;
       --  The ray parameter of the hit.
-      Point  : Point3D;
-      --  The hit point, in world space.
-      Normal : Normal3D;
-      --  The unit surface normal at Point, in world space, on the outside.
-      UV     : Point2D;
-      --  Surface coordinates in [0, 1]²: for a sphere, u the longitude and
-      --  v the latitude.
+      Point            : Point3D;
+      --  The hit point, in the space of the ray.
+      Normal           : Normal3D;
+      --  The unit shading normal (interpolated on smooth meshes).
+      Geometric_Normal : Normal3D;
+      --  The unit normal of the true surface.  For closed objects it points
+      --  outwards; for open ones (disk, rectangle, triangle, open cylinder)
+      --  it is the side given by the object's definition.  Normal lies in
+      --  the same hemisphere.
+      UV               : Point2D;
+      --  Surface coordinates, each in [0, 1] for bounded shapes.
+      DPDU             : Vector3D;
+      --  The tangent dP/du (not normalized), for bump mapping.
+      Material         : Material_Id := No_Material;
+      --  The material of the surface hit.
+      Casts_Shadows    : Boolean := True;
+      --  False for an object marked `shadows false`.
    end record;
-   --  The nearest intersection found along a ray.
+   --  The nearest intersection found along a ray, and the surface there.
+
+   function Entering (Hit : Hit_Record; R : Ray) return Boolean is
+     (Hit.Geometric_Normal * R.Direction < 0.0) with Inline;
+   --  Whether R crosses the surface from outside to inside at Hit.
 
 end M_Dart.Rays;

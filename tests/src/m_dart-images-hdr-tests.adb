@@ -1,10 +1,10 @@
 with Ada.Exceptions;
-with Ada.Strings.Fixed;
 with Ada.Unchecked_Conversion;
 with Interfaces;
-with AUnit.Test_Cases; use AUnit.Test_Cases;
+with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with M_Dart.Colors;
-with Test_Support;     use Test_Support;
+with Image_Test_Support; use Image_Test_Support;
+with Test_Support;       use Test_Support;
 
 package body M_Dart.Images.HDR.Tests is
 
@@ -28,23 +28,6 @@ package body M_Dart.Images.HDR.Tests is
    function To_F64 is new Ada.Unchecked_Conversion (Interfaces.Unsigned_64,
                                                     F64);
 
-   function To_Bytes (S : String) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. S'Length) do
-         for I in S'Range loop
-            B (Offset (I - S'First + 1)) := Character'Pos (S (I));
-         end loop;
-      end return;
-   end To_Bytes;
-
-   function Bytes (Values : Byte_Array) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. Values'Length) do
-         B := Values;
-      end return;
-   end Bytes;
-   --  Values with bounds 1 .. N.
-
    function Header (Resolution : String) return Byte_Array is
      (To_Bytes ("#?RADIANCE" & LF & "FORMAT=32-bit_rle_rgbe" & LF
                 & "EXPOSURE=1.0" & LF & LF & Resolution & LF));
@@ -59,29 +42,10 @@ package body M_Dart.Images.HDR.Tests is
               & Tolerance'Image & ")");
    end Assert_Color;
 
-   procedure Expect_Error (Data : Byte_Array; Words : String; What : String)
-   is
-   begin
-      declare
-         Img : constant Image := Decode (Data, "test.hdr");
-      begin
-         Assert (False, What & ": decoded a" & Img.Width'Image & " x"
-                 & Img.Height'Image & " picture, expected Format_Error ("
-                 & Words & ")");
-      end;
-   exception
-      when E : Format_Error =>
-         declare
-            Message : constant String := Ada.Exceptions.Exception_Message (E);
-         begin
-            Assert (Ada.Strings.Fixed.Index (Message, "test.hdr: byte ") = 1,
-                    What & ": the message '" & Message
-                    & "' does not start with the file name and offset");
-            Assert (Ada.Strings.Fixed.Index (Message, Words) > 0,
-                    What & ": the message '" & Message & "' lacks '" & Words
-                    & "'");
-         end;
-   end Expect_Error;
+   procedure Expect_Error is new Expect_Format_Error
+     (Image, Decode, File_Name => "test.hdr");
+   --  Decoding Data must raise Format_Error naming the file and a byte
+   --  offset, its message holding Words.
 
    -----------
    -- Tests --

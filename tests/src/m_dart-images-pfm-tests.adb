@@ -1,10 +1,10 @@
 with Ada.Exceptions;
-with Ada.Strings.Fixed;
 with Ada.Unchecked_Conversion;
-with Interfaces;       use Interfaces;
-with AUnit.Test_Cases; use AUnit.Test_Cases;
+with Interfaces;         use Interfaces;
+with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with M_Dart.Colors;
-with Test_Support;     use Test_Support;
+with Image_Test_Support; use Image_Test_Support;
+with Test_Support;       use Test_Support;
 
 package body M_Dart.Images.PFM.Tests is
 
@@ -28,23 +28,6 @@ package body M_Dart.Images.PFM.Tests is
    function Bits_Of is new Ada.Unchecked_Conversion (F32, Unsigned_32);
    function Float_Of is new Ada.Unchecked_Conversion (Unsigned_32, F32);
 
-   function To_Bytes (S : String) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. S'Length) do
-         for I in S'Range loop
-            B (Offset (I - S'First + 1)) := Character'Pos (S (I));
-         end loop;
-      end return;
-   end To_Bytes;
-
-   function Bytes (Values : Byte_Array) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. Values'Length) do
-         B := Values;
-      end return;
-   end Bytes;
-   --  Values with bounds 1 .. N.
-
    function Stored (C : M_Dart.Colors.RGB_Color) return M_Dart.Colors.RGB_Color
    is
      (F64 (F32 (C.R)), F64 (F32 (C.G)), F64 (F32 (C.B)));
@@ -66,29 +49,10 @@ package body M_Dart.Images.PFM.Tests is
       Assert_Bits (Img.Get (X, Y).B, B, What & ", blue");
    end Assert_Pixel;
 
-   procedure Expect_Error (Data : Byte_Array; Words : String; What : String)
-   is
-   begin
-      declare
-         Img : constant Image := Decode (Data, "test.pfm");
-      begin
-         Assert (False, What & ": decoded a" & Img.Width'Image & " x"
-                 & Img.Height'Image & " picture, expected Format_Error ("
-                 & Words & ")");
-      end;
-   exception
-      when E : Format_Error =>
-         declare
-            Message : constant String := Ada.Exceptions.Exception_Message (E);
-         begin
-            Assert (Ada.Strings.Fixed.Index (Message, "test.pfm: byte ") = 1,
-                    What & ": the message '" & Message
-                    & "' does not start with the file name and offset");
-            Assert (Ada.Strings.Fixed.Index (Message, Words) > 0,
-                    What & ": the message '" & Message & "' lacks '" & Words
-                    & "'");
-         end;
-   end Expect_Error;
+   procedure Expect_Error is new Expect_Format_Error
+     (Image, Decode, File_Name => "test.pfm");
+   --  Decoding Data must raise Format_Error naming the file and a byte
+   --  offset, its message holding Words.
 
    -----------
    -- Tests --

@@ -1,8 +1,8 @@
 with Ada.Exceptions;
-with Ada.Strings.Fixed;
-with Interfaces;       use Interfaces;
-with AUnit.Test_Cases; use AUnit.Test_Cases;
-with Test_Support;     use Test_Support;
+with Interfaces;         use Interfaces;
+with AUnit.Test_Cases;   use AUnit.Test_Cases;
+with Image_Test_Support; use Image_Test_Support;
+with Test_Support;       use Test_Support;
 
 package body M_Dart.Images.PPM.Tests is
 
@@ -21,85 +21,10 @@ package body M_Dart.Images.PPM.Tests is
 
    LF : constant Character := ASCII.LF;
 
-   function To_Bytes (S : String) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. S'Length) do
-         for I in S'Range loop
-            B (Offset (I - S'First + 1)) := Character'Pos (S (I));
-         end loop;
-      end return;
-   end To_Bytes;
-
-   function Bytes (Values : Byte_Array) return Byte_Array is
-   begin
-      return B : Byte_Array (1 .. Values'Length) do
-         B := Values;
-      end return;
-   end Bytes;
-   --  Values with bounds 1 .. N.
-
-   procedure Assert_Pixels
-     (R : Byte_Raster; W, H : Natural; C : Channel_Count;
-      Expected : Byte_Array; What : String)
-   is
-      I : Offset := Expected'First;
-   begin
-      Assert (R.Width = W and then R.Height = H and then R.Channels = C,
-              What & ": got" & R.Width'Image & " x" & R.Height'Image & " x"
-              & R.Channels'Image & ", expected" & W'Image & " x" & H'Image
-              & " x" & C'Image);
-      for Y in 0 .. H - 1 loop
-         for X in 0 .. W - 1 loop
-            for K in 1 .. C loop
-               if R.Sample (X, Y, K) /= Byte (Expected (I)) then
-                  Assert (False, What & ": pixel (" & X'Image & "," & Y'Image
-                          & ") channel" & K'Image & " is"
-                          & R.Sample (X, Y, K)'Image & ", expected"
-                          & Expected (I)'Image);
-               end if;
-               I := I + 1;
-            end loop;
-         end loop;
-      end loop;
-   end Assert_Pixels;
-   --  R is W × H × C and holds Expected, row by row, channels interleaved.
-
-   procedure Expect_Error (Data : Byte_Array; Words : String; What : String)
-   is
-   begin
-      declare
-         R : constant Byte_Raster := Decode (Data, "test.ppm");
-      begin
-         Assert (False, What & ": decoded a" & R.Width'Image & " x"
-                 & R.Height'Image & " picture, expected Format_Error ("
-                 & Words & ")");
-      end;
-   exception
-      when E : Format_Error =>
-         declare
-            Message : constant String := Ada.Exceptions.Exception_Message (E);
-         begin
-            Assert (Ada.Strings.Fixed.Index (Message, "test.ppm: byte ") = 1,
-                    What & ": the message '" & Message
-                    & "' does not start with the file name and offset");
-            Assert (Ada.Strings.Fixed.Index (Message, Words) > 0,
-                    What & ": the message '" & Message & "' lacks '" & Words
-                    & "'");
-         end;
-   end Expect_Error;
+   procedure Expect_Error is new Expect_Format_Error
+     (Byte_Raster, Decode, File_Name => "test.ppm");
    --  Decoding Data must raise Format_Error naming the file and a byte
    --  offset, its message holding Words.
-
-   function Random_Below
-     (Source : in out Random_Source; N : Positive) return Natural
-   is
-      U : M_Dart.StdTypes.LARGE_FLOAT;
-   begin
-      Uniform (Source, 0.0, M_Dart.StdTypes.LARGE_FLOAT (N), U);
-      return Natural'Min (N - 1, Natural (M_Dart.StdTypes.LARGE_FLOAT'Floor
-                                            (U)));
-   end Random_Below;
-   --  A random number in 0 .. N - 1.
 
    -----------
    -- Tests --

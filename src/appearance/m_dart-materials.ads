@@ -1,0 +1,79 @@
+with M_Dart.StdTypes; use M_Dart.StdTypes;
+with M_Dart.Colors;   use M_Dart.Colors;
+
+--  Materials of the scene language (scene-format section 5): how a surface
+--  reflects light.  This first set holds the classic models of the ray-cast
+--  renderer (book chapters 7 and 11):
+--
+--  matte  Lambertian: the reflected radiance is diffuse · color / pi times
+--         the irradiance, plus ambient · color times the ambient light.
+--  phong  matte plus a glossy highlight: the normalized Phong lobe
+--         specular · specular_color · (n + 2) / (2 pi) · cos^n (alpha), alpha
+--         the angle between the mirror direction of the light and the
+--         direction to the viewer, times the irradiance.  Normalized so that
+--         the lobe never reflects more than it receives.
+--
+--  The other kinds of section 5 are read and kept with all their
+--  parameters, so that scene files written for them load; the renderers
+--  that shade them physically come with later chapters (11, 12).  Until
+--  then the ray-cast renderer shades them by their diffuse approximation
+--  (Diffuse_Approximation) and says so in a warning.
+
+package M_Dart.Materials is
+
+   type Material_Kind is
+     (Matte, Phong, Reflective, Mirror, Glossy, Glass, Metal, Plastic,
+      Emissive);
+
+   function Is_Shaded_Exactly (Kind : Material_Kind) return Boolean is
+     (Kind in Matte | Phong);
+   --  Whether the ray-cast renderer shades this kind as it is defined.
+
+   type Material is record
+      Kind           : Material_Kind := Matte;
+      Color          : RGB_Color := Gray (0.8);
+      --  Diffuse reflectance, each component in [0, 1].
+      Diffuse        : LARGE_FLOAT := 1.0;
+      --  Weight of the Lambertian term.
+      Ambient        : LARGE_FLOAT := 1.0;
+      --  Weight of the ambient term.
+      Specular       : LARGE_FLOAT := 0.5;
+      --  Weight of the highlight (phong).
+      Exponent       : LARGE_FLOAT := 50.0;
+      --  Phong exponent n: larger is sharper (phong).
+      Specular_Color : RGB_Color := White;
+      --  Tint of the highlight (phong, reflective).
+      Reflection       : LARGE_FLOAT := 0.5;
+      Reflection_Color : RGB_Color := White;
+      --  The perfect mirror term (reflective).
+      IOR            : LARGE_FLOAT := 1.5;
+      --  Index of refraction (glass, plastic).
+      Absorption     : RGB_Color := Black;
+      --  Beer–Lambert absorption per unit length inside (glass).
+      Roughness      : LARGE_FLOAT := 0.2;
+      --  GGX roughness (metal; plastic's default is 0.1).
+      Strength       : LARGE_FLOAT := 1.0;
+      Two_Sided      : Boolean := False;
+      --  Emitted radiance Color · Strength, from the front or both sides
+      --  (emissive).
+   end record;
+   --  Color means: the diffuse reflectance (matte, phong, reflective,
+   --  glossy, plastic), the reflectance (mirror), the transmission tint
+   --  (glass), F0 (metal), the emitted color (emissive).  Each kind's
+   --  scene-language defaults are set by the scene parser (Defaults).
+
+   function Defaults (Kind : Material_Kind) return Material;
+   --  A material of Kind with the defaults of scene-format section 5.
+
+   function Diffuse_Approximation (M : Material) return Material
+     with Post => Diffuse_Approximation'Result.Kind in Matte | Phong;
+   --  A matte or phong material that looks roughly like M, for renderers
+   --  that do not shade M.Kind: glossy surfaces keep a highlight, mirrors
+   --  and glass become dim glossy surfaces of their tint.  (Emissive
+   --  surfaces are shown by their emission; the light they cast on others
+   --  needs the area-light integrators of chapter 11.)
+
+   Default_Material : constant Material := (others => <>);
+   --  `matte` with its defaults: what an object with no material gets.
+
+end M_Dart.Materials;

@@ -1,0 +1,45 @@
+--  Book chapter 8.5: the cone and the frustum (a cone cut off above its
+--  apex), open or capped.
+--
+--  Internally the unit cone of radius 1 at y = 0 narrowing linearly to the
+--  radius Ratio = Top_Radius / Base_Radius at y = 1 (0 for a cone with its
+--  apex at y = 1), placed by a frame from Base to Top.  (u, v) as for the
+--  cylinder.  Only a capped cone is closed (the apex needs no cap).
+
+with M_Dart.Transformations;
+
+package M_Dart.Objects.Cones is
+
+   type Cone is new Object with private;
+
+   function Create
+     (Base        : Point3D;
+      Base_Radius : LARGE_FLOAT;
+      Top         : Point3D;
+      Top_Radius  : LARGE_FLOAT;
+      Open        : Boolean) return Object_Access
+     with Pre => Base_Radius > 0.0 and then Top_Radius >= 0.0
+                 and then Distance (Base, Top) > 0.0;
+   --  Scene defaults: base (0, 0, 0) radius 1, top (0, 1, 0) radius 0,
+   --  capped.  A Top_Radius above Base_Radius is allowed (a frustum
+   --  widening upwards).
+
+   overriding function Intersect
+     (Obj : Cone; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      Hit : in out Hit_Record) return Boolean;
+   overriding function Bounds (Obj : Cone) return Bounding_Box;
+   overriding function Is_Closed (Obj : Cone) return Boolean;
+   overriding procedure Crossings
+     (Obj : Cone; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      List : in out Crossing_List);
+   overriding function Contains (Obj : Cone; P : Point3D) return Boolean;
+   overriding function Kind_Name (Obj : Cone) return String is ("cone");
+
+private
+   type Cone is new Object with record
+      Frame : Transformations.Transformation;
+      Ratio : LARGE_FLOAT;
+      Open  : Boolean;
+      Box   : Bounding_Box;
+   end record;
+end M_Dart.Objects.Cones;

@@ -1,0 +1,38 @@
+--  A flat disk, or an annulus when Hole > 0: the points of the plane
+--  through Center perpendicular to Normal whose distance from Center is
+--  between Hole and Radius.  One-sided in geometry only: its normal is
+--  Normal.  Not closed.  (u, v): u the angle around Normal / 2 pi, v =
+--  (Radius − r) / (Radius − Hole) (0 on the rim).
+
+package M_Dart.Objects.Disks is
+
+   type Disk is new Object with private;
+
+   function Create
+     (Center : Point3D; Normal : Vector3D; Radius, Hole : LARGE_FLOAT)
+      return Object_Access
+     with Pre => Length_Squared (Normal) > 0.0 and then Radius > 0.0
+                 and then Hole >= 0.0 and then Hole < Radius;
+   --  Scene defaults: (0, 0, 0), (0, 1, 0), 1, 0.
+
+   overriding function Intersect
+     (Obj : Disk; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      Hit : in out Hit_Record) return Boolean;
+   overriding function Bounds (Obj : Disk) return Bounding_Box;
+   --  Exact: Center ± Radius · sqrt (1 − n_i²) on each axis i.
+   overriding function Is_Closed (Obj : Disk) return Boolean is (False);
+   overriding procedure Crossings
+     (Obj : Disk; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      List : in out Crossing_List) is null;
+   overriding function Contains (Obj : Disk; P : Point3D) return Boolean
+   is (False);
+   overriding function Kind_Name (Obj : Disk) return String is ("disk");
+
+private
+   type Disk is new Object with record
+      Center       : Point3D;
+      Normal       : Normal3D;
+      U_Axis, V_Axis : Vector3D;
+      Radius, Hole : LARGE_FLOAT;
+   end record;
+end M_Dart.Objects.Disks;

@@ -1,0 +1,92 @@
+with Ada.Containers.Vectors;
+
+--  Book chapter 8.7: the triangle mesh.
+--
+--  A mesh stores its vertices, normals and uvs once, in single-precision
+--  arrays, and its triangles as vertex indices; it builds its own bounding
+--  volume hierarchy over the triangles when it is created, and every
+--  instance of the mesh shares both.  The ray-triangle test
+--  (Möller–Trumbore) and the traversal run without dispatching or heap
+--  allocation.  With Smooth, the shading normal is interpolated from vertex
+--  normals (the file's, or else area-weighted averages of the face
+--  normals); the geometric normal is always the face's, by the right-hand
+--  rule on the vertex order.  (u, v): interpolated from the vertex uvs, or
+--  the barycentric coordinates when there are none.
+--
+--  A mesh is closed when every edge is shared by exactly two triangles
+--  (checked at creation); only then may it be a CSG operand.
+
+package M_Dart.Objects.Meshes is
+
+   package Float_Vectors is
+     new Ada.Containers.Vectors (Natural, SMALL_FLOAT);
+   package Index_Vectors is
+     new Ada.Containers.Vectors (Natural, Natural);
+
+   type Mesh_Data is record
+      Positions : Float_Vectors.Vector;
+      --  x, y, z of each vertex.
+      Normals   : Float_Vectors.Vector;
+      --  Empty, or x, y, z of each vertex.
+      UVs       : Float_Vectors.Vector;
+      --  Empty, or u, v of each vertex.
+      Triangles : Index_Vectors.Vector;
+      --  Three zero-based vertex indices per triangle.
+      Slots     : Index_Vectors.Vector;
+      --  Empty, or one material slot per triangle: 0 for none, k for the
+      --  k-th material the file defines (see M_Dart.Mesh_Files).
+   end record;
+   --  A mesh as a loader or a scene file gives it.
+
+   function Vertex_Count (Data : Mesh_Data) return Natural is
+     (Natural (Data.Positions.Length) / 3);
+   function Triangle_Count (Data : Mesh_Data) return Natural is
+     (Natural (Data.Triangles.Length) / 3);
+
+   function Is_Valid (Data : Mesh_Data) return Boolean;
+   --  Every index is below Vertex_Count; Normals and UVs are empty or have
+   --  one entry per vertex; Slots is empty or has one per triangle; all
+   --  coordinates are finite.
+
+   type Material_Id_Array is array (Positive range <>) of Material_Id;
+   --  The scene material of each slot.
+
+   type Mesh is new Object with private;
+
+   function Create
+     (Data           : Mesh_Data;
+      Smooth         : Boolean;
+      Slot_Materials : Material_Id_Array := [1 .. 0 => No_Material])
+      return Object_Access
+     with Pre => Is_Valid (Data) and then Triangle_Count (Data) > 0;
+   --  The mesh of Data; degenerate (zero-area) triangles are dropped.  A
+   --  triangle of slot k gets Slot_Materials (k) when k is in its range
+   --  (otherwise it inherits, as any object does).
+
+   function Triangle_Count (Obj : Mesh) return Natural;
+
+   overriding function Intersect
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      Hit : in out Hit_Record) return Boolean;
+   overriding function Occluded
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT) return Boolean;
+   overriding function Bounds (Obj : Mesh) return Bounding_Box;
+   overriding function Is_Closed (Obj : Mesh) return Boolean;
+   overriding procedure Crossings
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      List : in out Crossing_List);
+   overriding function Contains (Obj : Mesh; P : Point3D) return Boolean;
+   --  By the parity of crossings along a fixed ray from P.
+   overriding function Kind_Name (Obj : Mesh) return String is ("mesh");
+   overriding procedure Count_Primitives
+     (Obj : Mesh; Objects : in out Natural; Triangles : in out Natural);
+
+private
+   type Mesh_State;
+   type Mesh_State_Access is access Mesh_State;
+   --  The flat arrays and the BVH, defined in the body.
+
+   type Mesh is new Object with record
+      State : Mesh_State_Access;
+   end record;
+end M_Dart.Objects.Meshes;

@@ -1,0 +1,33 @@
+--  A single triangle P1 P2 P3; its normal follows the right-hand rule,
+--  (P2 − P1) × (P3 − P1).  Not closed.  (u, v): the barycentric
+--  coordinates of P2 and P3 (P1 is (0, 0)).  Meshes do not use this type:
+--  see M_Dart.Objects.Meshes.
+
+package M_Dart.Objects.Triangles is
+
+   type Triangle is new Object with private;
+
+   function Create (P1, P2, P3 : Point3D) return Object_Access
+     with Pre => Length_Squared ((P2 - P1) ** (P3 - P1)) > 0.0;
+   --  A degenerate (zero-area) triangle violates the precondition: the
+   --  scene parser reports it as an error.
+
+   overriding function Intersect
+     (Obj : Triangle; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      Hit : in out Hit_Record) return Boolean;
+   overriding function Bounds (Obj : Triangle) return Bounding_Box;
+   overriding function Is_Closed (Obj : Triangle) return Boolean is (False);
+   overriding procedure Crossings
+     (Obj : Triangle; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      List : in out Crossing_List) is null;
+   overriding function Contains (Obj : Triangle; P : Point3D)
+     return Boolean is (False);
+   overriding function Kind_Name (Obj : Triangle) return String is
+     ("triangle");
+
+private
+   type Triangle is new Object with record
+      P1, P2, P3 : Point3D;
+      Normal     : Normal3D;
+   end record;
+end M_Dart.Objects.Triangles;
