@@ -40,8 +40,10 @@ package M_Dart.Objects.Meshes is
 
    function Vertex_Count (Data : Mesh_Data) return Natural is
      (Natural (Data.Positions.Length) / 3);
+   --  The number of vertices of Data (Positions holds three floats each).
    function Triangle_Count (Data : Mesh_Data) return Natural is
      (Natural (Data.Triangles.Length) / 3);
+   --  The number of triangles of Data (three indices each).
 
    function Is_Valid (Data : Mesh_Data) return Boolean;
    --  Every index is below Vertex_Count; Normals and UVs are empty or have
@@ -52,6 +54,7 @@ package M_Dart.Objects.Meshes is
    --  The scene material of each slot.
 
    type Mesh is new Object with private;
+   --  A triangle mesh in its own object space, with its BVH.
 
    function Create
      (Data           : Mesh_Data;
@@ -64,22 +67,39 @@ package M_Dart.Objects.Meshes is
    --  (otherwise it inherits, as any object does).
 
    function Triangle_Count (Obj : Mesh) return Natural;
+   --  The triangles kept (those of the data less the degenerate ones).
 
    overriding function Intersect
      (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       Hit : in out Hit_Record) return Boolean;
+   --  The nearest triangle hit, by the BVH.  Geometric_Normal: the face
+   --  normal (P1 − P0) × (P2 − P0); Normal: the interpolated vertex normal
+   --  when smooth, negated if it points into the other hemisphere than
+   --  Geometric_Normal (so that the two always agree), else the face
+   --  normal.  UV: interpolated vertex uvs, or the barycentric coordinates
+   --  (b1, b2) of P1 and P2.  DPDU: from the uv parameterization, or
+   --  P1 − P0 without uvs (or with degenerate ones).  Material: the
+   --  triangle's slot material, else the mesh's.
    overriding function Occluded
      (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT) return Boolean;
+   --  Any triangle in (T_Min, T_Max): stops at the first one found.
    overriding function Bounds (Obj : Mesh) return Bounding_Box;
+   --  The box of the vertices of the kept triangles.
    overriding function Is_Closed (Obj : Mesh) return Boolean;
+   --  Every edge (between vertex positions: vertices at the same place,
+   --  as at uv seams, count as one) is shared by exactly two triangles.
    overriding procedure Crossings
      (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       List : in out Crossing_List);
+   --  Every triangle hit in (T_Min, T_Max).
    overriding function Contains (Obj : Mesh; P : Point3D) return Boolean;
-   --  By the parity of crossings along a fixed ray from P.
+   --  By the parity of crossings along a fixed ray from P (a second and
+   --  third fixed direction are tried when the first passes within
+   --  rounding of an edge).
    overriding function Kind_Name (Obj : Mesh) return String is ("mesh");
    overriding procedure Count_Primitives
      (Obj : Mesh; Objects : in out Natural; Triangles : in out Natural);
+   --  One object and its Triangle_Count triangles.
 
 private
    type Mesh_State;
@@ -89,4 +109,22 @@ private
    type Mesh is new Object with record
       State : Mesh_State_Access;
    end record;
+
+   --  For the tests (child packages):
+
+   function Node_Count (Obj : Mesh) return Natural;
+   --  The number of BVH nodes.
+
+   function Check_Structure (Obj : Mesh) return String;
+   --  "" when the BVH is sound: nodes in depth-first order (a left child
+   --  follows its parent), every box holds the boxes of its children and
+   --  the vertices of its triangles, every leaf has 1 .. Max_Leaf
+   --  triangles, every triangle is in exactly one leaf, the depth fits
+   --  the traversal stack; else a description of the first fault.
+
+   Max_Leaf : constant := 4;
+   --  The most triangles in one BVH leaf.
+
+   Stack_Size : constant := 64;
+   --  The traversal stack: the deepest BVH a ray can walk.
 end M_Dart.Objects.Meshes;

@@ -57,7 +57,7 @@ private package M_Dart.Images.Codecs is
       Name  : String;
       First : Offset;
    procedure Failure (At_Index : Offset; What : String) with No_Return;
-   --  Raise_Format_Error for Data (At_Index) of a file Data'First = First.
+   --  Raise_Format_Error (Name, At_Index - First, What): First is byte 0.
 
    procedure Check_Not_Empty (Img : Image'Class; Path : String);
    --  Output_Error "PATH: cannot write an empty W x H picture" if Img is.

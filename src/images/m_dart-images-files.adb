@@ -9,7 +9,7 @@ package body M_Dart.Images.Files is
 
    type Format is (PNG_File, PPM_File, PFM_File, HDR_File, Unknown);
    subtype Known_Format is Format range PNG_File .. HDR_File;
-   --  The formats that can be read and written.
+   --  Every format but Unknown: those Read and Write know.
 
    function Written_Extension (Path : String) return String is
    begin

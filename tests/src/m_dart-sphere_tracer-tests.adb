@@ -283,7 +283,8 @@ package body M_Dart.Sphere_Tracer.Tests is
          Ambient => Gray (0.1), Background => Black, Shadows => True);
       Top : constant Hit_Record :=
         (T => 1.0, Point => P (0.0, 1.0, 0.0),
-         Normal => ConstructNormal3D (0.0, 1.0, 0.0), UV => Origin_2D);
+         Normal | Geometric_Normal => ConstructNormal3D (0.0, 1.0, 0.0),
+         UV => Origin_2D, others => <>);
       Lit : constant Scene := (S with delta Shadows => False);
    begin
       Assert (Nearly_Equal (Shade (S, Top, White), Gray (0.1), 1.0E-12),
