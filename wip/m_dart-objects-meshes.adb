@@ -152,13 +152,53 @@ package body M_Dart.Objects.Meshes is
    type Key_Array is array (Natural range <>) of Interfaces.Unsigned_64;
    type Key_Array_Access is access Key_Array;
 
+   procedure Radix_Sort (Keys : in out Key_Array; Key_Bits : Positive)
+     with Pre => Keys'First = 0;
+   --  Sort Keys, whose values are below 2 ** Key_Bits, into increasing
+   --  order: least significant digit first, 16 bits a pass.
+
+   procedure Radix_Sort (Keys : in out Key_Array; Key_Bits : Positive) is
+      type Count_Array is array (0 .. 2 ** 16 - 1) of Natural;
+      type Count_Array_Access is access Count_Array;
+      procedure Free is new Ada.Unchecked_Deallocation
+        (Count_Array, Count_Array_Access);
+      procedure Free is new Ada.Unchecked_Deallocation
+        (Key_Array, Key_Array_Access);
+      Counts  : Count_Array_Access := new Count_Array;
+      Scratch : Key_Array_Access := new Key_Array (Keys'Range);
+      Shift   : Natural := 0;
+      Digit   : Natural;
+      Sum, Next : Natural;
+   begin
+      while Shift < Key_Bits loop
+         Counts.all := [others => 0];
+         for K of Keys loop
+            Digit := Natural (Interfaces.Shift_Right (K, Shift) and 16#FFFF#);
+            Counts (Digit) := Counts (Digit) + 1;
+         end loop;
+         Sum := 0;
+         for C of Counts.all loop
+            Next := Sum + C;
+            C := Sum;
+            Sum := Next;
+         end loop;
+         for K of Keys loop
+            Digit := Natural (Interfaces.Shift_Right (K, Shift) and 16#FFFF#);
+            Scratch (Counts (Digit)) := K;
+            Counts (Digit) := Counts (Digit) + 1;
+         end loop;
+         Keys := Scratch.all;
+         Shift := Shift + 16;
+      end loop;
+      Free (Counts);
+      Free (Scratch);
+   end Radix_Sort;
+
    type Box3 is record
       Lo, Hi : Float3;
    end record;
    --  A box of float coordinates (exact for float vertices).
 
-   type Box3_Array is array (Natural range <>) of Box3;
-   type Box3_Array_Access is access Box3_Array;
 
    Empty_Box3 : constant Box3 :=
      (Lo => (SMALL_FLOAT'Last, SMALL_FLOAT'Last, SMALL_FLOAT'Last),
@@ -174,16 +214,19 @@ package body M_Dart.Objects.Meshes is
      (Node_Array, Node_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
      (Key_Array, Key_Array_Access);
-   procedure Free is new Ada.Unchecked_Deallocation
-     (Box3_Array, Box3_Array_Access);
+
+   function Min (A, B : SMALL_FLOAT) return SMALL_FLOAT is
+     (if B < A then B else A) with Inline;
+   function Max (A, B : SMALL_FLOAT) return SMALL_FLOAT is
+     (if B > A then B else A) with Inline;
+   --  Without the NaN handling of 'Min and 'Max (there is no NaN here):
+   --  one instruction each.
 
    function Union (A, B : Box3) return Box3 is
-     ((Lo => (SMALL_FLOAT'Min (A.Lo.X, B.Lo.X),
-              SMALL_FLOAT'Min (A.Lo.Y, B.Lo.Y),
-              SMALL_FLOAT'Min (A.Lo.Z, B.Lo.Z)),
-       Hi => (SMALL_FLOAT'Max (A.Hi.X, B.Hi.X),
-              SMALL_FLOAT'Max (A.Hi.Y, B.Hi.Y),
-              SMALL_FLOAT'Max (A.Hi.Z, B.Hi.Z))))
+     ((Lo => (Min (A.Lo.X, B.Lo.X), Min (A.Lo.Y, B.Lo.Y),
+              Min (A.Lo.Z, B.Lo.Z)),
+       Hi => (Max (A.Hi.X, B.Hi.X), Max (A.Hi.Y, B.Hi.Y),
+              Max (A.Hi.Z, B.Hi.Z))))
      with Inline;
 
    function Area (B : Box3) return LARGE_FLOAT is
@@ -195,3 +238,1033 @@ package body M_Dart.Objects.Meshes is
                     * LARGE_FLOAT (B.Hi.X - B.Lo.X)));
    --  The surface area (0 for an empty box).
 
+
+   type Build_Item is record
+      Box      : Box3;
+      Centre   : Point3D;
+      Triangle : Natural;
+   end record;
+   --  A triangle as the BVH builder sees it: its bounds and centroid.
+
+   type Build_Item_Array is array (Natural range <>) of Build_Item;
+   type Build_Item_Array_Access is access Build_Item_Array;
+   type Vector_Array is array (Natural range <>) of Vector3D;
+   type Vector_Array_Access is access Vector_Array;
+   procedure Free is new Ada.Unchecked_Deallocation
+     (Build_Item_Array, Build_Item_Array_Access);
+   procedure Free is new Ada.Unchecked_Deallocation
+     (Vector_Array, Vector_Array_Access);
+
+   function Node_Box (N : BVH_Node) return Box3 is
+     ((Lo => (N.Min_X, N.Min_Y, N.Min_Z), Hi => (N.Max_X, N.Max_Y, N.Max_Z)))
+     with Inline;
+
+   ---------------
+   -- Build_BVH --
+   ---------------
+
+   Bin_Count : constant := 16;
+   --  Bins per axis of the binned SAH (nodes of fewer triangles get one
+   --  bin per triangle).
+   Traversal_Cost : constant := 0.5;
+   --  The cost of visiting a node, against 1 for testing a triangle.
+   SAH_Depth : constant := 32;
+   --  From this depth on, nodes are split at the median, which bounds the
+   --  depth by SAH_Depth + log2 (triangles) < Stack_Size.
+
+   procedure Build_BVH
+     (Items      : in out Build_Item_Array;
+      Nodes      : out Node_Array;
+      Node_Count : out Natural)
+   with Pre => Items'First = 0 and then Nodes'First = 0
+               and then Nodes'Length >= 2 * Items'Length;
+   --  The BVH of the triangles of Items: on return Items are in leaf
+   --  order and Nodes (0 .. Node_Count - 1) holds the nodes, depth-first.
+   --  (The items themselves are partitioned, not indices to them, so that
+   --  every pass reads memory in order.)
+
+   procedure Build_BVH
+     (Items      : in out Build_Item_Array;
+      Nodes      : out Node_Array;
+      Node_Count : out Natural)
+   is
+      Sort_Axis : Axis := X_Axis;
+      --  The axis of the median split under way.
+
+      function Before (Left, Right : Build_Item) return Boolean is
+        (Get (Left.Centre, Sort_Axis) < Get (Right.Centre, Sort_Axis));
+
+      procedure Sort_By_Centroid is new Ada.Containers.Generic_Array_Sort
+        (Natural, Build_Item, Build_Item_Array, Before);
+
+      procedure Set_Node
+        (Index : Natural; Box : Box3; Offset, Count, Split : Natural) is
+      begin
+         Nodes (Index) :=
+           (Min_X  => Box.Lo.X, Min_Y => Box.Lo.Y, Min_Z => Box.Lo.Z,
+            Max_X  => Box.Hi.X, Max_Y => Box.Hi.Y, Max_Z => Box.Hi.Z,
+            Offset => Integer_32 (Offset),
+            Count  => Integer_16 (Count),
+            Axis   => Integer_16 (Split));
+      end Set_Node;
+
+      procedure Build (First, Last, Depth : Natural);
+      --  The node of Items (First .. Last), at Nodes (Node_Count), and its
+      --  descendants after it.
+
+      procedure Build (First, Last, Depth : Natural) is
+         Index      : constant Natural := Node_Count;
+         Count      : constant Natural := Last - First + 1;
+         Box        : Box3 := Empty_Box3;
+         Low, High  : array (Axis) of LARGE_FLOAT :=
+           [others => LARGE_FLOAT'Last];
+         Split_Axis : Axis := X_Axis;
+         Split_Bin  : Natural := 0;
+         Best_Cost  : LARGE_FLOAT := LARGE_FLOAT'Last;
+         Mid        : Natural;
+         Bins_Here  : constant Positive :=
+           Natural'Max (2, Natural'Min (Bin_Count, Count));
+         --  Small nodes get fewer bins: about one per triangle.
+
+         function Bin_Of (Item : Build_Item; A : Axis; Scale : LARGE_FLOAT)
+           return Natural is
+           (Integer'Max
+              (0, Integer'Min
+                 (Bins_Here - 1,
+                  Integer
+                    ((Get (Item.Centre, A) - Low (A)) * Scale - 0.5))))
+           with Inline;
+         --  The bin of a centroid, floor ((c - Low) Scale) clamped to the
+         --  bins: for x >= 0, rounding x - 0.5 to the nearest integer (ties
+         --  away from zero) gives floor (x), but -1 for x = 0.  One
+         --  expression for binning and partitioning, so that both agree.
+      begin
+         Node_Count := Node_Count + 1;
+         High := [others => -LARGE_FLOAT'Last];
+         for I in First .. Last loop
+            Box := Union (Box, Items (I).Box);
+            for A in Axis loop
+               Low (A) := LARGE_FLOAT'Min (Low (A), Get (Items (I).Centre, A));
+               High (A) :=
+                 LARGE_FLOAT'Max (High (A), Get (Items (I).Centre, A));
+            end loop;
+         end loop;
+
+         if Count = 1 then
+            Set_Node (Index, Box, First, 1, 0);
+            return;
+         end if;
+
+         --  Binned SAH over the three axes.
+         if Depth < SAH_Depth then
+            for A in Axis loop
+               if High (A) > Low (A) then
+                  declare
+                     Scale       : constant LARGE_FLOAT :=
+                       LARGE_FLOAT (Bins_Here) / (High (A) - Low (A));
+                     Bins        : array (0 .. Bins_Here - 1) of Box3 :=
+                       [others => Empty_Box3];
+                     Counts      : array (0 .. Bins_Here - 1) of Natural :=
+                       [others => 0];
+                     Right_Area  : array (1 .. Bins_Here - 1) of LARGE_FLOAT;
+                     Right_Count : array (1 .. Bins_Here - 1) of Natural;
+                     Acc         : Box3 := Empty_Box3;
+                     N           : Natural := 0;
+                     Cost        : LARGE_FLOAT;
+                     B           : Natural;
+                  begin
+                     for I in First .. Last loop
+                        B := Bin_Of (Items (I), A, Scale);
+                        Bins (B) := Union (Bins (B), Items (I).Box);
+                        Counts (B) := Counts (B) + 1;
+                     end loop;
+                     --  The right side of split S: bins S .. Bins_Here - 1.
+                     for S in reverse 1 .. Bins_Here - 1 loop
+                        Acc := Union (Acc, Bins (S));
+                        N := N + Counts (S);
+                        Right_Area (S) := Area (Acc);
+                        Right_Count (S) := N;
+                     end loop;
+                     Acc := Empty_Box3;
+                     N := 0;
+                     for S in 1 .. Bins_Here - 1 loop
+                        Acc := Union (Acc, Bins (S - 1));
+                        N := N + Counts (S - 1);
+                        if N > 0 and then Right_Count (S) > 0 then
+                           Cost := LARGE_FLOAT (N) * Area (Acc)
+                             + LARGE_FLOAT (Right_Count (S)) * Right_Area (S);
+                           if Cost < Best_Cost then
+                              Best_Cost := Cost;
+                              Split_Axis := A;
+                              Split_Bin := S;
+                           end if;
+                        end if;
+                     end loop;
+                  end;
+               end if;
+            end loop;
+         end if;
+
+         if Best_Cost < LARGE_FLOAT'Last then
+            --  The SAH cost of the split, in units of one triangle test.
+            Best_Cost := Traversal_Cost
+              + (if Area (Box) > 0.0 then Best_Cost / Area (Box)
+                 else LARGE_FLOAT (Count));
+            if Count <= Max_Leaf and then Best_Cost >= LARGE_FLOAT (Count)
+            then
+               Set_Node (Index, Box, First, Count, 0);
+               return;
+            end if;
+            declare
+               Scale : constant LARGE_FLOAT := LARGE_FLOAT (Bins_Here)
+                 / (High (Split_Axis) - Low (Split_Axis));
+               I     : Natural := First;
+               J     : Natural := Last;
+               Swap  : Build_Item;
+            begin
+               --  Items (First .. I - 1): below the split; (J + 1 .. Last):
+               --  at or above it.
+               while I <= J loop
+                  if Bin_Of (Items (I), Split_Axis, Scale) < Split_Bin then
+                     I := I + 1;
+                  else
+                     Swap := Items (I);
+                     Items (I) := Items (J);
+                     Items (J) := Swap;
+                     exit when J = First;
+                     J := J - 1;
+                  end if;
+               end loop;
+               Mid := I;
+            end;
+         elsif Count <= Max_Leaf then
+            Set_Node (Index, Box, First, Count, 0);
+            return;
+         else
+            --  Too deep for the SAH, or every centroid at one place: the
+            --  median along the widest extent of the centroids.
+            Split_Axis := X_Axis;
+            for A in Y_Axis .. Z_Axis loop
+               if High (A) - Low (A)
+                 > High (Split_Axis) - Low (Split_Axis)
+               then
+                  Split_Axis := A;
+               end if;
+            end loop;
+            Sort_Axis := Split_Axis;
+            Sort_By_Centroid (Items (First .. Last));
+            Mid := First + Count / 2;
+         end if;
+
+         pragma Assert (Mid > First and then Mid <= Last,
+                        "a BVH split left one side empty");
+         Build (First, Mid - 1, Depth + 1);
+         Set_Node (Index, Box, Node_Count, 0, Axis'Pos (Split_Axis));
+         Build (Mid, Last, Depth + 1);
+      end Build;
+
+   begin
+      Node_Count := 0;
+      if Items'Length > 0 then
+         Build (0, Items'Last, 0);
+      end if;
+   end Build_BVH;
+
+   ------------
+   -- Create --
+   ------------
+
+   type Mesh_Access is access all Mesh;
+
+   function Create
+     (Data           : Mesh_Data;
+      Smooth         : Boolean;
+      Slot_Materials : Material_Id_Array := [1 .. 0 => No_Material])
+      return Object_Access
+   is
+      Vertex_Total : constant Natural := Vertex_Count (Data);
+      Input_Total  : constant Natural := Triangle_Count (Data);
+
+      Points     : Float3_Array_Access :=
+        new Float3_Array (0 .. Vertex_Total - 1);
+      Kept       : Corners_Array_Access :=
+        new Corners_Array (0 .. Input_Total - 1);
+      Kept_Slot  : Natural_Array_Access :=
+        new Natural_Array (0 .. Input_Total - 1);
+      Kept_Count : Natural := 0;
+      Weld       : Natural_Array_Access :=
+        new Natural_Array (0 .. Vertex_Total - 1);
+      --  Weld (V): the smallest index of a vertex at the position of V.
+
+      function Face_Vector (T : Corners) return Vector3D is
+        ((To_Point (Points (T.B)) - To_Point (Points (T.A)))
+         ** (To_Point (Points (T.C)) - To_Point (Points (T.A))));
+      --  The face normal times twice the area.
+
+      function Position_Before (Left, Right : Natural) return Boolean is
+        (declare
+            L : constant Float3 := Points (Left);
+            R : constant Float3 := Points (Right);
+         begin
+           (if L.X /= R.X then L.X < R.X
+            elsif L.Y /= R.Y then L.Y < R.Y
+            elsif L.Z /= R.Z then L.Z < R.Z
+            else Left < Right));
+
+      procedure Sort_By_Position is new Ada.Containers.Generic_Array_Sort
+        (Natural, Natural, Natural_Array, Position_Before);
+
+      function Normalized (V : Vector3D) return Float3 is
+        (if Length_Squared (V) > 0.0 and then Is_Finite (V) then
+           (declare
+               U : constant Vector3D := Normalize (V);
+            begin
+              (SMALL_FLOAT (GetX (U)), SMALL_FLOAT (GetY (U)),
+               SMALL_FLOAT (GetZ (U))))
+         else (0.0, 0.0, 0.0));
+      --  The unit vector of V, or zero.
+
+      Closed    : Boolean := False;
+      Normals   : Float3_Array_Access;
+      Has_UVs   : constant Boolean := not Data.UVs.Is_Empty;
+      Node_Count : Natural := 0;
+      State     : Mesh_State_Access;
+      Result    : constant Mesh_Access := new Mesh;
+   begin
+      for V in 0 .. Vertex_Total - 1 loop
+         Points (V) := (Data.Positions (3 * V), Data.Positions (3 * V + 1),
+                        Data.Positions (3 * V + 2));
+      end loop;
+
+      --  Drop the degenerate triangles.
+      for T in 0 .. Input_Total - 1 loop
+         declare
+            C : constant Corners :=
+              (Data.Triangles (3 * T), Data.Triangles (3 * T + 1),
+               Data.Triangles (3 * T + 2));
+         begin
+            if Length_Squared (Face_Vector (C)) > 0.0 then
+               Kept (Kept_Count) := C;
+               Kept_Slot (Kept_Count) :=
+                 (if Data.Slots.Is_Empty then 0 else Data.Slots (T));
+               Kept_Count := Kept_Count + 1;
+            end if;
+         end;
+      end loop;
+
+      --  Weld vertices by position (for closedness and smooth normals).
+      declare
+         By_Position : Natural_Array_Access :=
+           new Natural_Array (0 .. Vertex_Total - 1);
+         Group : Natural := 0;
+      begin
+         for V in By_Position'Range loop
+            By_Position (V) := V;
+         end loop;
+         Sort_By_Position (By_Position.all);
+         for I in By_Position'Range loop
+            if I = 0 or else Points (By_Position (I))
+                             /= Points (By_Position (I - 1))
+            then
+               Group := By_Position (I);
+            end if;
+            Weld (By_Position (I)) := Group;
+         end loop;
+         Free (By_Position);
+      end;
+
+      --  Closed: every edge between welded vertices is in two triangles.
+      if Kept_Count > 0 then
+         declare
+            Keys : Key_Array_Access := new Key_Array (0 .. 3 * Kept_Count - 1);
+            Run  : Natural := 1;
+
+            Bits : Positive := 1;
+            --  Bits per welded vertex index.
+
+            function Key (P, Q : Natural) return Interfaces.Unsigned_64 is
+              (Interfaces.Shift_Left
+                 (Interfaces.Unsigned_64 (Natural'Min (Weld (P), Weld (Q))),
+                  Bits)
+               + Interfaces.Unsigned_64 (Natural'Max (Weld (P), Weld (Q))));
+            --  The undirected edge P Q.
+         begin
+            while 2 ** Bits < Vertex_Total loop
+               Bits := Bits + 1;
+            end loop;
+            for T in 0 .. Kept_Count - 1 loop
+               Keys (3 * T) := Key (Kept (T).A, Kept (T).B);
+               Keys (3 * T + 1) := Key (Kept (T).B, Kept (T).C);
+               Keys (3 * T + 2) := Key (Kept (T).C, Kept (T).A);
+            end loop;
+            Radix_Sort (Keys.all, 2 * Bits);
+            Closed := True;
+            for I in 1 .. Keys'Last loop
+               if Keys (I) = Keys (I - 1) then
+                  Run := Run + 1;
+               else
+                  Closed := Closed and then Run = 2;
+                  Run := 1;
+               end if;
+            end loop;
+            Closed := Closed and then Run = 2;
+            Free (Keys);
+         end;
+      end if;
+
+      --  Vertex normals: the data's, else area-weighted face normals summed
+      --  over the triangles at each (welded) position.
+      if Smooth then
+         Normals := new Float3_Array (0 .. Vertex_Total - 1);
+         declare
+            Missing : Boolean := True;
+         begin
+            if not Data.Normals.Is_Empty then
+               Missing := False;
+               for V in 0 .. Vertex_Total - 1 loop
+                  Normals (V) := Normalized
+                    (ConstructVector3D
+                       (LARGE_FLOAT (Data.Normals.Element (3 * V)),
+                        LARGE_FLOAT (Data.Normals.Element (3 * V + 1)),
+                        LARGE_FLOAT (Data.Normals.Element (3 * V + 2))));
+                  Missing := Missing or else Normals (V) = (0.0, 0.0, 0.0);
+               end loop;
+            end if;
+            if Missing then
+               declare
+                  Sums : Vector_Array_Access :=
+                    new Vector_Array'(0 .. Vertex_Total - 1 => Zero_Vector);
+                  Face : Vector3D;
+               begin
+                  for T in 0 .. Kept_Count - 1 loop
+                     Face := Face_Vector (Kept (T));
+                     for V of Natural_Array'[Kept (T).A, Kept (T).B,
+                                             Kept (T).C]
+                     loop
+                        Sums (Weld (V)) := Sums (Weld (V)) + Face;
+                     end loop;
+                  end loop;
+                  for V in 0 .. Vertex_Total - 1 loop
+                     if Data.Normals.Is_Empty
+                       or else Normals (V) = (0.0, 0.0, 0.0)
+                     then
+                        Normals (V) := Normalized (Sums (Weld (V)));
+                     end if;
+                  end loop;
+                  Free (Sums);
+               end;
+            end if;
+         end;
+      end if;
+
+      --  The BVH.
+      declare
+         Items : Build_Item_Array_Access :=
+           new Build_Item_Array (0 .. Kept_Count - 1);
+         Nodes : Node_Array_Access := new Node_Array (0 .. 2 * Kept_Count);
+      begin
+         for T in 0 .. Kept_Count - 1 loop
+            Items (T).Triangle := T;
+            Items (T).Box := Union (Union ((Points (Kept (T).A),
+                                        Points (Kept (T).A)),
+                                       (Points (Kept (T).B),
+                                        Points (Kept (T).B))),
+                                (Points (Kept (T).C), Points (Kept (T).C)));
+            Items (T).Centre := ConstructPoint3D
+              ((LARGE_FLOAT (Points (Kept (T).A).X)
+                + LARGE_FLOAT (Points (Kept (T).B).X)
+                + LARGE_FLOAT (Points (Kept (T).C).X)) / 3.0,
+               (LARGE_FLOAT (Points (Kept (T).A).Y)
+                + LARGE_FLOAT (Points (Kept (T).B).Y)
+                + LARGE_FLOAT (Points (Kept (T).C).Y)) / 3.0,
+               (LARGE_FLOAT (Points (Kept (T).A).Z)
+                + LARGE_FLOAT (Points (Kept (T).B).Z)
+                + LARGE_FLOAT (Points (Kept (T).C).Z)) / 3.0);
+         end loop;
+         Build_BVH (Items.all, Nodes.all, Node_Count);
+
+         State := new Mesh_State
+           (Last_Vertex   => Vertex_Total - 1,
+            Last_Normal   => (if Smooth then Vertex_Total - 1 else -1),
+            Last_UV       => (if Has_UVs then Vertex_Total - 1 else -1),
+            Last_Triangle => Kept_Count - 1,
+            Last_Node     => Node_Count - 1);
+         State.Positions := Points.all;
+         if Smooth then
+            State.Normals := Normals.all;
+         end if;
+         if Has_UVs then
+            for V in 0 .. Vertex_Total - 1 loop
+               State.UVs (V) := (Data.UVs (2 * V), Data.UVs (2 * V + 1));
+            end loop;
+         end if;
+         for T in 0 .. Kept_Count - 1 loop
+            State.Triangles (T) := Kept (Items (T).Triangle);
+            State.Materials (T) :=
+              (if Kept_Slot (Items (T).Triangle) in Slot_Materials'Range
+               then Slot_Materials (Kept_Slot (Items (T).Triangle))
+               else No_Material);
+         end loop;
+         State.Nodes := Nodes (0 .. Node_Count - 1);
+         if Node_Count > 0 then
+            State.Box := Make (To_Point (Node_Box (Nodes (0)).Lo),
+                               To_Point (Node_Box (Nodes (0)).Hi));
+         else
+            State.Box := Empty;
+         end if;
+         State.Closed := Closed;
+         Free (Items);
+         Free (Nodes);
+      end;
+
+      Free (Points);
+      Free (Kept);
+      Free (Kept_Slot);
+      Free (Weld);
+      Free (Normals);
+      Result.State := State;
+      return Object_Access (Result);
+   end Create;
+
+   --------------------
+   -- Triangle tests --
+   --------------------
+
+   procedure Hit_Triangle
+     (S         : Mesh_State;
+      Index     : Natural;
+      O         : Point3D;
+      D         : Vector3D;
+      T_Min     : LARGE_FLOAT;
+      T_Max     : LARGE_FLOAT;
+      T, B1, B2 : out LARGE_FLOAT;
+      Hit       : out Boolean)
+     with Inline;
+   --  Möller–Trumbore in double precision: whether the ray O + t D meets
+   --  triangle Index for t in (T_Min, T_Max), at T with the barycentric
+   --  coordinates B1 and B2 of its second and third corners.  The tests
+   --  are written so that NaN (a ray in the triangle's plane) misses.
+
+   procedure Hit_Triangle
+     (S         : Mesh_State;
+      Index     : Natural;
+      O         : Point3D;
+      D         : Vector3D;
+      T_Min     : LARGE_FLOAT;
+      T_Max     : LARGE_FLOAT;
+      T, B1, B2 : out LARGE_FLOAT;
+      Hit       : out Boolean)
+   is
+      C   : Corners renames S.Triangles (Index);
+      P0  : constant Point3D := To_Point (S.Positions (C.A));
+      E1  : constant Vector3D := To_Point (S.Positions (C.B)) - P0;
+      E2  : constant Vector3D := To_Point (S.Positions (C.C)) - P0;
+      PV  : constant Vector3D := D ** E2;
+      Det : constant LARGE_FLOAT := E1 * PV;
+      Inv : LARGE_FLOAT;
+      TV  : Vector3D;
+      QV  : Vector3D;
+   begin
+      T := 0.0;
+      B1 := 0.0;
+      B2 := 0.0;
+      Hit := False;
+      if Det = 0.0 then
+         return;
+      end if;
+      Inv := 1.0 / Det;
+      TV := O - P0;
+      B1 := (TV * PV) * Inv;
+      if not (B1 >= 0.0 and then B1 <= 1.0) then
+         return;
+      end if;
+      QV := TV ** E1;
+      B2 := (D * QV) * Inv;
+      if not (B2 >= 0.0 and then B1 + B2 <= 1.0) then
+         return;
+      end if;
+      T := (E2 * QV) * Inv;
+      Hit := T > T_Min and then T < T_Max;
+   end Hit_Triangle;
+
+   --------------
+   -- Traverse --
+   --------------
+
+   generic
+      with procedure Found
+        (Index     : Natural;
+         T, B1, B2 : LARGE_FLOAT;
+         T_Far     : in out LARGE_FLOAT;
+         Stop      : out Boolean);
+      --  Called for each triangle hit in (T_Min, T_Far); it may shorten
+      --  T_Far (nearest-hit search) or Stop the walk (any-hit search).
+   procedure Traverse (S : Mesh_State; R : Ray; T_Min, T_Max : LARGE_FLOAT);
+   --  Walk the BVH of S along R, near child first, with a fixed stack.
+
+   procedure Traverse (S : Mesh_State; R : Ray; T_Min, T_Max : LARGE_FLOAT)
+   is
+      O     : constant Point3D := R.Origin;
+      D     : constant Vector3D := R.Direction;
+      OX    : constant LARGE_FLOAT := GetX (O);
+      OY    : constant LARGE_FLOAT := GetY (O);
+      OZ    : constant LARGE_FLOAT := GetZ (O);
+      IX    : constant LARGE_FLOAT := 1.0 / GetX (D);
+      IY    : constant LARGE_FLOAT := 1.0 / GetY (D);
+      IZ    : constant LARGE_FLOAT := 1.0 / GetZ (D);
+      --  +-infinity along an axis the ray is parallel to.
+      Negative : constant array (Integer_16 range 0 .. 2) of Boolean :=
+        [IX < 0.0, IY < 0.0, IZ < 0.0];
+      Stack : array (1 .. Stack_Size) of Natural;
+      Top   : Natural := 0;
+      Node  : Natural := 0;
+      T_Far : LARGE_FLOAT := T_Max;
+      Stop  : Boolean := False;
+
+      function Enters (N : BVH_Node) return Boolean with Inline;
+      --  The slab test of N against (T_Min, T_Far).  NaN (0 times an
+      --  infinity: the origin on a slab plane of a parallel ray) fails
+      --  every comparison and leaves the interval as it is.
+
+      function Enters (N : BVH_Node) return Boolean is
+         Near : LARGE_FLOAT := T_Min;
+         Far  : LARGE_FLOAT := T_Far;
+         T0, T1 : LARGE_FLOAT;
+      begin
+         if Negative (0) then
+            T0 := (LARGE_FLOAT (N.Max_X) - OX) * IX;
+            T1 := (LARGE_FLOAT (N.Min_X) - OX) * IX;
+         else
+            T0 := (LARGE_FLOAT (N.Min_X) - OX) * IX;
+            T1 := (LARGE_FLOAT (N.Max_X) - OX) * IX;
+         end if;
+         if T0 > Near then
+            Near := T0;
+         end if;
+         if T1 * Robust_Far < Far then
+            Far := T1 * Robust_Far;
+         end if;
+         if Negative (1) then
+            T0 := (LARGE_FLOAT (N.Max_Y) - OY) * IY;
+            T1 := (LARGE_FLOAT (N.Min_Y) - OY) * IY;
+         else
+            T0 := (LARGE_FLOAT (N.Min_Y) - OY) * IY;
+            T1 := (LARGE_FLOAT (N.Max_Y) - OY) * IY;
+         end if;
+         if T0 > Near then
+            Near := T0;
+         end if;
+         if T1 * Robust_Far < Far then
+            Far := T1 * Robust_Far;
+         end if;
+         if Negative (2) then
+            T0 := (LARGE_FLOAT (N.Max_Z) - OZ) * IZ;
+            T1 := (LARGE_FLOAT (N.Min_Z) - OZ) * IZ;
+         else
+            T0 := (LARGE_FLOAT (N.Min_Z) - OZ) * IZ;
+            T1 := (LARGE_FLOAT (N.Max_Z) - OZ) * IZ;
+         end if;
+         if T0 > Near then
+            Near := T0;
+         end if;
+         if T1 * Robust_Far < Far then
+            Far := T1 * Robust_Far;
+         end if;
+         return Near <= Far;
+      end Enters;
+
+      T, B1, B2 : LARGE_FLOAT;
+      Hit       : Boolean;
+   begin
+      if S.Last_Node < 0 then
+         return;
+      end if;
+      loop
+         declare
+            N       : BVH_Node renames S.Nodes (Node);
+            Descend : Boolean := False;
+         begin
+            if Enters (N) then
+               if N.Count > 0 then
+                  for K in Natural (N.Offset)
+                        .. Natural (N.Offset) + Natural (N.Count) - 1
+                  loop
+                     Hit_Triangle (S, K, O, D, T_Min, T_Far, T, B1, B2, Hit);
+                     if Hit then
+                        Found (K, T, B1, B2, T_Far, Stop);
+                        if Stop then
+                           return;
+                        end if;
+                     end if;
+                  end loop;
+               else
+                  --  Visit first the child on the side the ray comes from.
+                  Top := Top + 1;
+                  Descend := True;
+                  if Negative (N.Axis) then
+                     Stack (Top) := Node + 1;
+                     Node := Natural (N.Offset);
+                  else
+                     Stack (Top) := Natural (N.Offset);
+                     Node := Node + 1;
+                  end if;
+               end if;
+            end if;
+            if not Descend then
+               exit when Top = 0;
+               Node := Stack (Top);
+               Top := Top - 1;
+            end if;
+         end;
+      end loop;
+   end Traverse;
+
+   -----------------
+   -- Surface_Hit --
+   -----------------
+
+   function Surface_Hit
+     (S : Mesh_State; Index : Natural; T, B1, B2 : LARGE_FLOAT)
+      return Hit_Record
+   is
+      C    : Corners renames S.Triangles (Index);
+      B0   : constant LARGE_FLOAT := 1.0 - B1 - B2;
+      P0   : constant Point3D := To_Point (S.Positions (C.A));
+      E1   : constant Vector3D := To_Point (S.Positions (C.B)) - P0;
+      E2   : constant Vector3D := To_Point (S.Positions (C.C)) - P0;
+      NG   : constant Normal3D := Normalize (To_Normal (E1 ** E2));
+      N    : Normal3D := NG;
+      UV   : Point2D := ConstructPoint2D (B1, B2);
+      DPDU : Vector3D := E1;
+   begin
+      if S.Last_Normal >= 0 then
+         declare
+            Sum : constant Vector3D :=
+              B0 * To_Vector (S.Normals (C.A))
+              + B1 * To_Vector (S.Normals (C.B))
+              + B2 * To_Vector (S.Normals (C.C));
+         begin
+            if Length_Squared (Sum) > 0.0 then
+               N := Face_Forward (Normalize (To_Normal (Sum)), To_Vector (NG));
+            end if;
+         end;
+      end if;
+      if S.Last_UV >= 0 then
+         declare
+            UV0 : constant Float2 := S.UVs (C.A);
+            UV1 : constant Float2 := S.UVs (C.B);
+            UV2 : constant Float2 := S.UVs (C.C);
+            DU1 : constant LARGE_FLOAT := LARGE_FLOAT (UV1.U - UV0.U);
+            DV1 : constant LARGE_FLOAT := LARGE_FLOAT (UV1.V - UV0.V);
+            DU2 : constant LARGE_FLOAT := LARGE_FLOAT (UV2.U - UV0.U);
+            DV2 : constant LARGE_FLOAT := LARGE_FLOAT (UV2.V - UV0.V);
+            Det : constant LARGE_FLOAT := DU1 * DV2 - DV1 * DU2;
+         begin
+            UV := ConstructPoint2D
+              (B0 * LARGE_FLOAT (UV0.U) + B1 * LARGE_FLOAT (UV1.U)
+                 + B2 * LARGE_FLOAT (UV2.U),
+               B0 * LARGE_FLOAT (UV0.V) + B1 * LARGE_FLOAT (UV1.V)
+                 + B2 * LARGE_FLOAT (UV2.V));
+            --  P − P0 = (u − u0) dP/du + (v − v0) dP/dv: with E1 and E2 at
+            --  (DU1, DV1) and (DU2, DV2), dP/du = (DV2 E1 − DV1 E2) / Det.
+            if abs Det > 1.0E-12 * (abs (DU1 * DV2) + abs (DV1 * DU2)) then
+               declare
+                  D : constant Vector3D := (DV2 * E1 - DV1 * E2) / Det;
+               begin
+                  if Length_Squared (D) > 0.0 and then Is_Finite (D) then
+                     DPDU := D;
+                  end if;
+               end;
+            end if;
+         end;
+      end if;
+      return (T                => T,
+              Point            => P0 + (B1 * E1 + B2 * E2),
+              Normal           => N,
+              Geometric_Normal => NG,
+              UV               => UV,
+              DPDU             => DPDU,
+              Material         => S.Materials (Index),
+              Casts_Shadows    => True);
+   end Surface_Hit;
+
+   ---------------
+   -- Intersect --
+   ---------------
+
+   overriding function Intersect
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      Hit : in out Hit_Record) return Boolean
+   is
+      S          : Mesh_State renames Obj.State.all;
+      Best       : Natural := 0;
+      Best_T     : LARGE_FLOAT := 0.0;
+      Best_B1    : LARGE_FLOAT := 0.0;
+      Best_B2    : LARGE_FLOAT := 0.0;
+      Found_One  : Boolean := False;
+
+      procedure Keep
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean) with Inline;
+
+      procedure Keep
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean) is
+      begin
+         Best := Index;
+         Best_T := T;
+         Best_B1 := B1;
+         Best_B2 := B2;
+         Found_One := True;
+         T_Far := T;
+         Stop := False;
+      end Keep;
+
+      procedure Search is new Traverse (Keep);
+   begin
+      Search (S, R, T_Min, T_Max);
+      if not Found_One then
+         return False;
+      end if;
+      Hit := Surface_Hit (S, Best, Best_T, Best_B1, Best_B2);
+      Set_Object_Properties (Obj, Hit);
+      return True;
+   end Intersect;
+
+   --------------
+   -- Occluded --
+   --------------
+
+   overriding function Occluded
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT) return Boolean
+   is
+      Any : Boolean := False;
+
+      procedure Stop_At_First
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean) with Inline;
+
+      procedure Stop_At_First
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean)
+      is
+         pragma Unreferenced (Index, T, B1, B2, T_Far);
+      begin
+         Any := True;
+         Stop := True;
+      end Stop_At_First;
+
+      procedure Search is new Traverse (Stop_At_First);
+   begin
+      if not Obj.Casts_Shadows then
+         return False;
+      end if;
+      Search (Obj.State.all, R, T_Min, T_Max);
+      return Any;
+   end Occluded;
+
+   ------------
+   -- Bounds --
+   ------------
+
+   overriding function Bounds (Obj : Mesh) return Bounding_Box is
+     (Obj.State.Box);
+
+   overriding function Is_Closed (Obj : Mesh) return Boolean is
+     (Obj.State.Closed);
+
+   function Triangle_Count (Obj : Mesh) return Natural is
+     (Obj.State.Last_Triangle + 1);
+
+   ---------------
+   -- Crossings --
+   ---------------
+
+   overriding procedure Crossings
+     (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
+      List : in out Crossing_List)
+   is
+      S : Mesh_State renames Obj.State.all;
+
+      procedure Collect
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean);
+
+      procedure Collect
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean)
+      is
+         pragma Unreferenced (T_Far);
+         Hit : Hit_Record := Surface_Hit (S, Index, T, B1, B2);
+      begin
+         Set_Object_Properties (Obj, Hit);
+         Add (List, Hit);
+         Stop := False;
+      end Collect;
+
+      procedure Search is new Traverse (Collect);
+   begin
+      Search (S, R, T_Min, T_Max);
+   end Crossings;
+
+   --------------
+   -- Contains --
+   --------------
+
+   Parity_Directions : constant array (1 .. 3) of Vector3D :=
+     [ConstructVector3D (0.5772156649015329, 0.6180339887498949,
+                         0.5334375193),
+      ConstructVector3D (-0.6931471805599453, 0.3183098861837907,
+                         0.6458799768),
+      ConstructVector3D (0.2718281828459045, -0.7071067811865476,
+                         -0.6529186404)];
+   --  Fixed directions with no simple ratios between their components, so
+   --  that a ray along one is unlikely to run through an edge or vertex of
+   --  a mesh made by hand or by a modelling tool.
+
+   Edge_Margin : constant := 1.0E-9;
+   --  A crossing with a barycentric coordinate closer than this to 0 or 1
+   --  may have been counted twice (or not at all) on a shared edge.
+
+   overriding function Contains (Obj : Mesh; P : Point3D) return Boolean is
+      S         : Mesh_State renames Obj.State.all;
+      Count     : Natural := 0;
+      Ambiguous : Boolean := False;
+
+      procedure Count_Crossing
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean);
+
+      procedure Count_Crossing
+        (Index : Natural; T, B1, B2 : LARGE_FLOAT;
+         T_Far : in out LARGE_FLOAT; Stop : out Boolean)
+      is
+         pragma Unreferenced (Index, T, T_Far);
+      begin
+         Count := Count + 1;
+         if B1 < Edge_Margin or else B2 < Edge_Margin
+           or else B1 + B2 > 1.0 - Edge_Margin
+         then
+            Ambiguous := True;
+         end if;
+         Stop := False;
+      end Count_Crossing;
+
+      procedure Search is new Traverse (Count_Crossing);
+   begin
+      if not Contains (S.Box, P) then
+         return False;
+      end if;
+      for D of Parity_Directions loop
+         Count := 0;
+         Ambiguous := False;
+         Search (S, Make_Ray (P, D), 0.0, Infinity);
+         exit when not Ambiguous;
+      end loop;
+      return Count mod 2 = 1;
+   end Contains;
+
+   ----------------------
+   -- Count_Primitives --
+   ----------------------
+
+   overriding procedure Count_Primitives
+     (Obj : Mesh; Objects : in out Natural; Triangles : in out Natural) is
+   begin
+      Objects := Objects + 1;
+      Triangles := Triangles + Triangle_Count (Obj);
+   end Count_Primitives;
+
+   ----------------------------
+   -- Checks for the tests   --
+   ----------------------------
+
+   function Node_Count (Obj : Mesh) return Natural is
+     (Obj.State.Last_Node + 1);
+
+   function Check_Structure (Obj : Mesh) return String is
+      S     : Mesh_State renames Obj.State.all;
+      Seen  : array (0 .. S.Last_Triangle) of Boolean := [others => False];
+      Next  : Natural := 0;
+      --  The index the depth-first walk expects for the next node.
+
+      function Inside (Inner, Outer : Box3) return Boolean is
+        (Inner.Lo.X >= Outer.Lo.X and then Inner.Lo.Y >= Outer.Lo.Y
+         and then Inner.Lo.Z >= Outer.Lo.Z and then Inner.Hi.X <= Outer.Hi.X
+         and then Inner.Hi.Y <= Outer.Hi.Y and then Inner.Hi.Z <= Outer.Hi.Z);
+
+      function Check (Index, Depth : Natural) return String;
+
+      function Check (Index, Depth : Natural) return String is
+         N : BVH_Node renames S.Nodes (Index);
+      begin
+         if Index /= Next then
+            return "node" & Index'Image & " out of depth-first order";
+         elsif Depth >= Stack_Size then
+            return "node" & Index'Image & " too deep";
+         end if;
+         Next := Next + 1;
+         if N.Count > 0 then
+            if Natural (N.Count) > Max_Leaf then
+               return "leaf" & Index'Image & " has" & N.Count'Image
+                 & " triangles";
+            end if;
+            for K in Natural (N.Offset)
+              .. Natural (N.Offset) + Natural (N.Count) - 1
+            loop
+               if K > S.Last_Triangle or else Seen (K) then
+                  return "triangle" & K'Image & " in two leaves or none";
+               end if;
+               Seen (K) := True;
+               for V of Natural_Array'[S.Triangles (K).A, S.Triangles (K).B,
+                                       S.Triangles (K).C]
+               loop
+                  if not Inside ((S.Positions (V), S.Positions (V)),
+                                 Node_Box (N))
+                  then
+                     return "leaf" & Index'Image & " misses a vertex";
+                  end if;
+               end loop;
+            end loop;
+            return "";
+         elsif Natural (N.Offset) > S.Last_Node
+           or else Natural (N.Offset) <= Index + 1
+         then
+            return "node" & Index'Image & " has a bad second child";
+         elsif not Inside (Node_Box (S.Nodes (Index + 1)), Node_Box (N))
+           or else not Inside (Node_Box (S.Nodes (Natural (N.Offset))),
+                               Node_Box (N))
+         then
+            return "node" & Index'Image & " does not hold its children";
+         end if;
+         declare
+            Left : constant String := Check (Index + 1, Depth + 1);
+         begin
+            if Left /= "" then
+               return Left;
+            end if;
+         end;
+         return Check (Natural (N.Offset), Depth + 1);
+      end Check;
+   begin
+      if S.Last_Node < 0 then
+         return (if S.Last_Triangle < 0 then "" else "no nodes");
+      end if;
+      declare
+         Result : constant String := Check (0, 0);
+      begin
+         if Result /= "" then
+            return Result;
+         elsif Next /= S.Last_Node + 1 then
+            return "unreachable nodes";
+         end if;
+      end;
+      for K in Seen'Range loop
+         if not Seen (K) then
+            return "triangle" & K'Image & " in no leaf";
+         end if;
+      end loop;
+      return "";
+   end Check_Structure;
+
+end M_Dart.Objects.Meshes;

@@ -8,11 +8,14 @@ with M_Dart.Random.Tests;
 with M_Dart.Sampling_Demonstration.Tests;
 with M_Dart.Sphere_Tracer.Tests;
 with Mdart_Cli_Tests;
+with M_Dart.Rendering.Tests;
 with M_Dart.Images.PNG.Tests;
 with M_Dart.Images.PPM.Tests;
 with M_Dart.Images.PFM.Tests;
 with M_Dart.Images.HDR.Tests;
 with M_Dart.Images.Files.Tests;
+with M_Dart.Objects.CSG.Tests;
+with Shape_Suites;
 
 package body All_Suites is
 
@@ -30,11 +33,14 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Sampling_Demonstration.Tests.Suite);
       Result.Add_Test (M_Dart.Sphere_Tracer.Tests.Suite);
       Result.Add_Test (Mdart_Cli_Tests.Suite);
+      Result.Add_Test (M_Dart.Rendering.Tests.Suite);
       Result.Add_Test (M_Dart.Images.PNG.Tests.Suite);
       Result.Add_Test (M_Dart.Images.PPM.Tests.Suite);
       Result.Add_Test (M_Dart.Images.PFM.Tests.Suite);
       Result.Add_Test (M_Dart.Images.HDR.Tests.Suite);
       Result.Add_Test (M_Dart.Images.Files.Tests.Suite);
+      Result.Add_Test (M_Dart.Objects.CSG.Tests.Suite);
+      Result.Add_Test (Shape_Suites.Suite);
       return Result;
    end Suite;
 

@@ -1,7 +1,7 @@
 --  A single triangle P1 P2 P3; its normal follows the right-hand rule,
 --  (P2 − P1) × (P3 − P1).  Not closed.  (u, v): the barycentric
---  coordinates of P2 and P3 (P1 is (0, 0)).  Meshes do not use this type:
---  see M_Dart.Objects.Meshes.
+--  coordinates of P2 and P3 (P1 is (0, 0)); dP/du = P2 − P1.  Meshes do
+--  not use this type: see M_Dart.Objects.Meshes.
 
 package M_Dart.Objects.Triangles is
 
@@ -27,7 +27,9 @@ package M_Dart.Objects.Triangles is
 
 private
    type Triangle is new Object with record
-      P1, P2, P3 : Point3D;
-      Normal     : Normal3D;
+      P1, P2, P3   : Point3D;
+      Edge1, Edge2 : Vector3D;
+      --  P2 − P1 and P3 − P1, kept for the intersection test.
+      Normal       : Normal3D;
    end record;
 end M_Dart.Objects.Triangles;

@@ -147,6 +147,9 @@ package body M_Dart.Objects.CSG is
    end record;
 
    type Tagged_Array is array (1 .. Merge_Capacity) of Tagged_Crossing;
+   pragma Suppress_Initialization (Tagged_Array);
+   --  Only the first Count items are ever read: filling 128 default hit
+   --  records on every ray would cost more than the walk itself.
 
    type Merged_List is record
       Count : Natural range 0 .. Merge_Capacity := 0;
@@ -208,6 +211,8 @@ package body M_Dart.Objects.CSG is
       Inside_Count : Natural := 0;
       Merged       : Merged_List;
       Local        : Crossing_List;
+      pragma Suppress_Initialization (Local);
+      --  Count is set before each use; only Items 1 .. Count are read.
       State        : Boolean;
    begin
       Found := False;
@@ -331,6 +336,8 @@ package body M_Dart.Objects.CSG is
       Found   : Boolean := False;
       Nearest : LARGE_FLOAT := T_Max;
       Unused  : Crossing_List;
+      pragma Suppress_Initialization (Unused);
+      --  Walk in First_Crossing mode never touches it.
    begin
       if not May_Meet (Obj.Box, R, T_Min, T_Max) then
          return False;
@@ -358,6 +365,8 @@ package body M_Dart.Objects.CSG is
    is
       Found  : Boolean;
       Unused : Crossing_List;
+      pragma Suppress_Initialization (Unused);
+      --  Walk in First_Shadowing mode never touches it.
       Hit    : Hit_Record;
    begin
       if not Obj.Casts_Shadows
@@ -384,6 +393,8 @@ package body M_Dart.Objects.CSG is
       List : in out Crossing_List)
    is
       Local  : Crossing_List;
+      pragma Suppress_Initialization (Local);
+      --  Count is set before each use; only Items 1 .. Count are read.
       Hit    : Hit_Record;
       Found  : Boolean;
    begin
