@@ -7,9 +7,15 @@ with M_Dart.Objects.Meshes;
 --  Reading meshes made by modelling tools (book chapter 8.7):
 --
 --  Wavefront OBJ: v, vt, vn, f with every index form (v, v/vt, v//vn,
---  v/vt/vn), negative (relative) indices, polygons fanned into triangles,
---  o and g (ignored but accepted), usemtl and mtllib (materials with Kd,
---  Ks, Ns, Ke, d, Ni and map_Kd).  Other statements are skipped.
+--  v/vt/vn), negative (relative) indices, polygons fanned into triangles
+--  from their first corner, o and g (ignored but accepted), usemtl and
+--  mtllib (materials with Kd, Ks, Ns, Ke, d, Tr, Ni and map_Kd).  Other
+--  statements are skipped.  Each distinct (v, vt, vn) triple of the faces
+--  becomes one mesh vertex (vertices no face uses are dropped); when some
+--  corners have a vt or vn and others not, the others get uv (0, 0) and a
+--  zero normal (which Meshes replaces by the faces' normal).  A usemtl
+--  name that no library defines gets a slot of its own with the default
+--  material; a missing mtllib file is an error.
 --
 --  PLY: ascii, binary_little_endian and binary_big_endian; a vertex
 --  element with x y z (and nx ny nz, u v or s t or texture_u texture_v) in
@@ -19,11 +25,23 @@ with M_Dart.Objects.Meshes;
 --
 --  Files are memory-mapped (GNATCOLL.Mmap) and parsed without allocation
 --  per line.  Every mistake raises Mesh_Error with "FILE:LINE: what" (text
---  formats) or "FILE: byte N: what" (binary PLY).
+--  formats, and the header of binary PLY) or "FILE: byte N: what" (binary
+--  PLY data, N counted from 0), or "FILE: what" for the file as a whole:
+--
+--     m.obj:12: bad number '1.0.3'
+--     m.obj:14: vertex index 9 out of range (8 defined)
+--     m.obj:15: face with 2 vertices (3 or more needed)
+--     m.obj:3: material library 'lib/m.mtl' not found
+--     m.ply:4: bad header: unknown property type 'flot'
+--     m.ply: byte 208: truncated data in element 'face' (item 3 of 12)
+--     m.ply: empty mesh (no triangles)
+--     m.stl: unknown mesh format (expected .obj or .ply)
+--     m.obj: file not found
 
 package M_Dart.Mesh_Files is
 
    Mesh_Error : exception;
+   --  A mesh file that is missing or malformed; the message is complete.
 
    type Mesh_Material is record
       Name        : Ada.Strings.Unbounded.Unbounded_String;
@@ -40,17 +58,22 @@ package M_Dart.Mesh_Files is
       IOR         : LARGE_FLOAT := 1.0;
       --  Ni
       Diffuse_Map : Ada.Strings.Unbounded.Unbounded_String;
-      --  map_Kd, as a path relative to the current folder ("" if none).
+      --  map_Kd, as a path relative to the current folder ("" if none):
+      --  the MTL file's folder joined to the name it gives.
    end record;
    --  A material of an MTL file.
 
    package Material_Vectors is
      new Ada.Containers.Vectors (Positive, Mesh_Material);
+   --  The materials of a mesh's libraries, by slot.
 
    type Load_Statistics is record
       Vertices, Triangles : Natural := 0;
+      --  Of the Mesh_Data made.
       Seconds             : Duration := 0.0;
+      --  The wall-clock time of reading and parsing.
    end record;
+   --  What a load did, for the scene summary.
 
    procedure Load
      (Path      : String;

@@ -730,6 +730,11 @@ package body M_Dart.Objects.Meshes is
    -- Triangle tests --
    --------------------
 
+   Edge_Slack : constant := 1.0E-12;
+   --  In barycentric units, far above the rounding error of the test
+   --  (about 1e-16 for rays that start near the mesh) and far below
+   --  anything visible.
+
    procedure Hit_Triangle
      (S         : Mesh_State;
       Index     : Natural;
@@ -744,6 +749,10 @@ package body M_Dart.Objects.Meshes is
    --  triangle Index for t in (T_Min, T_Max), at T with the barycentric
    --  coordinates B1 and B2 of its second and third corners.  The tests
    --  are written so that NaN (a ray in the triangle's plane) misses.
+   --  They accept Edge_Slack outside the edges, so that a ray through a
+   --  shared edge meets at least one of its two triangles whatever the
+   --  rounding: no cracks.  (It may then meet both: Crossings removes the
+   --  duplicate.)
 
    procedure Hit_Triangle
      (S         : Mesh_State;
@@ -775,12 +784,12 @@ package body M_Dart.Objects.Meshes is
       Inv := 1.0 / Det;
       TV := O - P0;
       B1 := (TV * PV) * Inv;
-      if not (B1 >= 0.0 and then B1 <= 1.0) then
+      if not (B1 >= -Edge_Slack and then B1 <= 1.0 + Edge_Slack) then
          return;
       end if;
       QV := TV ** E1;
       B2 := (D * QV) * Inv;
-      if not (B2 >= 0.0 and then B1 + B2 <= 1.0) then
+      if not (B2 >= -Edge_Slack and then B1 + B2 <= 1.0 + Edge_Slack) then
          return;
       end if;
       T := (E2 * QV) * Inv;
@@ -924,9 +933,15 @@ package body M_Dart.Objects.Meshes is
    -----------------
 
    function Surface_Hit
-     (S : Mesh_State; Index : Natural; T, B1, B2 : LARGE_FLOAT)
+     (S : Mesh_State; Index : Natural; T, Bary_1, Bary_2 : LARGE_FLOAT)
       return Hit_Record
    is
+      --  The barycentric coordinates, brought back inside the triangle
+      --  from the slack of Hit_Triangle.
+      B1   : constant LARGE_FLOAT :=
+        LARGE_FLOAT'Min (1.0, LARGE_FLOAT'Max (0.0, Bary_1));
+      B2   : constant LARGE_FLOAT :=
+        LARGE_FLOAT'Min (1.0 - B1, LARGE_FLOAT'Max (0.0, Bary_2));
       C    : Corners renames S.Triangles (Index);
       B0   : constant LARGE_FLOAT := 1.0 - B1 - B2;
       P0   : constant Point3D := To_Point (S.Positions (C.A));
@@ -1080,11 +1095,28 @@ package body M_Dart.Objects.Meshes is
    -- Crossings --
    ---------------
 
+   Edge_Margin : constant := 1.0E-9;
+   --  A hit with a barycentric coordinate closer than this to 0 or 1 is
+   --  near an edge, where the neighbouring triangle may report it too.
+
+   function Near_Edge (B1, B2 : LARGE_FLOAT) return Boolean is
+     (B1 < Edge_Margin or else B2 < Edge_Margin
+      or else B1 + B2 > 1.0 - Edge_Margin)
+     with Inline;
+
    overriding procedure Crossings
      (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       List : in out Crossing_List)
    is
       S : Mesh_State renames Obj.State.all;
+
+      Max_Near   : constant := 16;
+      Near_T     : array (1 .. Max_Near) of LARGE_FLOAT;
+      Near_Enter : array (1 .. Max_Near) of Boolean;
+      Near_Count : Natural := 0;
+      --  The crossings found near an edge or vertex so far: the same
+      --  crossing found again in a neighbouring triangle (at the same t,
+      --  the same way in or out) is not added twice.
 
       procedure Collect
         (Index : Natural; T, B1, B2 : LARGE_FLOAT;
@@ -1095,11 +1127,27 @@ package body M_Dart.Objects.Meshes is
          T_Far : in out LARGE_FLOAT; Stop : out Boolean)
       is
          pragma Unreferenced (T_Far);
-         Hit : Hit_Record := Surface_Hit (S, Index, T, B1, B2);
+         Hit   : Hit_Record := Surface_Hit (S, Index, T, B1, B2);
+         Enter : constant Boolean := Entering (Hit, R);
       begin
+         Stop := False;
+         if Near_Edge (B1, B2) then
+            for I in 1 .. Near_Count loop
+               if Near_Enter (I) = Enter
+                 and then abs (Near_T (I) - T)
+                          <= 1.0E-9 * LARGE_FLOAT'Max (1.0, abs T)
+               then
+                  return;
+               end if;
+            end loop;
+            if Near_Count < Max_Near then
+               Near_Count := Near_Count + 1;
+               Near_T (Near_Count) := T;
+               Near_Enter (Near_Count) := Enter;
+            end if;
+         end if;
          Set_Object_Properties (Obj, Hit);
          Add (List, Hit);
-         Stop := False;
       end Collect;
 
       procedure Search is new Traverse (Collect);
@@ -1122,10 +1170,6 @@ package body M_Dart.Objects.Meshes is
    --  that a ray along one is unlikely to run through an edge or vertex of
    --  a mesh made by hand or by a modelling tool.
 
-   Edge_Margin : constant := 1.0E-9;
-   --  A crossing with a barycentric coordinate closer than this to 0 or 1
-   --  may have been counted twice (or not at all) on a shared edge.
-
    overriding function Contains (Obj : Mesh; P : Point3D) return Boolean is
       S         : Mesh_State renames Obj.State.all;
       Count     : Natural := 0;
@@ -1142,11 +1186,7 @@ package body M_Dart.Objects.Meshes is
          pragma Unreferenced (Index, T, T_Far);
       begin
          Count := Count + 1;
-         if B1 < Edge_Margin or else B2 < Edge_Margin
-           or else B1 + B2 > 1.0 - Edge_Margin
-         then
-            Ambiguous := True;
-         end if;
+         Ambiguous := Ambiguous or else Near_Edge (B1, B2);
          Stop := False;
       end Count_Crossing;
 

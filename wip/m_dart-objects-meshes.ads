@@ -8,20 +8,30 @@ with Ada.Containers.Vectors;
 --  instance of the mesh shares both.  The ray-triangle test
 --  (Möller–Trumbore) and the traversal run without dispatching or heap
 --  allocation.  With Smooth, the shading normal is interpolated from vertex
---  normals (the file's, or else area-weighted averages of the face
---  normals); the geometric normal is always the face's, by the right-hand
+--  normals (the file's, or else area-weighted averages of the normals of
+--  the faces that meet at the vertex's position, so that uv seams do not
+--  show); the geometric normal is always the face's, by the right-hand
 --  rule on the vertex order.  (u, v): interpolated from the vertex uvs, or
 --  the barycentric coordinates when there are none.
 --
 --  A mesh is closed when every edge is shared by exactly two triangles
 --  (checked at creation); only then may it be a CSG operand.
+--
+--  The BVH: binned SAH over the triangle centroids (16 bins), leaves of at
+--  most 4 triangles, 32-byte nodes in one array in depth-first
+--  order, walked near child first with a fixed stack.  The ray-triangle
+--  test is Möller–Trumbore in double precision on the single-precision
+--  vertices, with a margin of 1e-12 (barycentric) at the edges so that a
+--  ray through a shared edge never falls between its two triangles.
 
 package M_Dart.Objects.Meshes is
 
    package Float_Vectors is
      new Ada.Containers.Vectors (Natural, SMALL_FLOAT);
+   --  Coordinates, as loaders and the scene parser collect them.
    package Index_Vectors is
      new Ada.Containers.Vectors (Natural, Natural);
+   --  Vertex indices and material slots.
 
    type Mesh_Data is record
       Positions : Float_Vectors.Vector;
@@ -91,7 +101,9 @@ package M_Dart.Objects.Meshes is
    overriding procedure Crossings
      (Obj : Mesh; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       List : in out Crossing_List);
-   --  Every triangle hit in (T_Min, T_Max).
+   --  Every triangle hit in (T_Min, T_Max); a crossing through an edge or
+   --  vertex, found in several triangles at the same t and the same way
+   --  (in or out), is added once.
    overriding function Contains (Obj : Mesh; P : Point3D) return Boolean;
    --  By the parity of crossings along a fixed ray from P (a second and
    --  third fixed direction are tried when the first passes within

@@ -3,7 +3,9 @@
 --  (u, v) on each face: the two coordinates of the face's plane, each
 --  scaled to [0, 1] over the face, in the order x, y, z with the face's own
 --  axis left out (the +x face: u from y, v from z).  dP/du along the axis
---  that gives u.  The normal of a hit is that of the face hit, outwards.
+--  that gives u, of the length of the box along it.  The normal of a hit
+--  is that of the face hit, outwards.  A line that only touches an edge or
+--  a corner is a hit for Intersect but no crossing.
 
 package M_Dart.Objects.Boxes is
 

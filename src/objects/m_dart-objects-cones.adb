@@ -15,13 +15,32 @@ package body M_Dart.Objects.Cones is
       Result : constant Cone_Access := new Cone;
       Axis   : constant Vector3D := (Top - Base) / Distance (Base, Top);
    begin
-      Result.Frame := Axis_Frame (Base, Top, Base_Radius);
-      Result.Ratio := Top_Radius / Base_Radius;
+      Result.Flipped := Base_Radius = 0.0;
+      if Result.Flipped then
+         Result.Frame := Axis_Frame (Top, Base, Top_Radius);
+         Result.Ratio := 0.0;
+      else
+         Result.Frame := Axis_Frame (Base, Top, Base_Radius);
+         Result.Ratio := Top_Radius / Base_Radius;
+      end if;
       Result.Open := Open;
       Result.Box := Union (Disk_Bounds (Base, Axis, Base_Radius),
                            Disk_Bounds (Top, Axis, Top_Radius));
       return Object_Access (Result);
    end Create;
+
+   function Surface_Hit (Obj : Cone; H : Frustum_Hit) return Hit_Record is
+      Result : Hit_Record := Frustum_Surface (Obj.Frame, Obj.Ratio, H);
+   begin
+      if Obj.Flipped and then H.Part = Side then
+         --  v is the height from Base, at the unit frustum's top.
+         Result.UV := ConstructPoint2D (GetX (Result.UV),
+                                        1.0 - GetY (Result.UV));
+      end if;
+      Set_Object_Properties (Obj, Result);
+      return Result;
+   end Surface_Hit;
+   --  The complete record of H, with the cone's material.
 
    function To_Unit (Obj : Cone; R : Ray) return Ray is
      (Make_Ray (Apply_Inverse (Obj.Frame, R.Origin),
@@ -42,8 +61,7 @@ package body M_Dart.Objects.Cones is
       if Count = 0 then
          return False;
       end if;
-      Hit := Frustum_Surface (Obj.Frame, Obj.Ratio, Hits (1));
-      Set_Object_Properties (Obj, Hit);
+      Hit := Surface_Hit (Obj, Hits (1));
       return True;
    end Intersect;
 
@@ -59,7 +77,6 @@ package body M_Dart.Objects.Cones is
       Hits     : Frustum_Hit_Array;
       Count    : Natural;
       Touching : Boolean;
-      Hit      : Hit_Record;
    begin
       Frustum_Intersections (To_Unit (Obj, R), Obj.Ratio, Obj.Open, T_Min,
                              T_Max, Hits, Count, Touching);
@@ -68,9 +85,7 @@ package body M_Dart.Objects.Cones is
          return;
       end if;
       for I in 1 .. Count loop
-         Hit := Frustum_Surface (Obj.Frame, Obj.Ratio, Hits (I));
-         Set_Object_Properties (Obj, Hit);
-         Add (List, Hit);
+         Add (List, Surface_Hit (Obj, Hits (I)));
       end loop;
    end Crossings;
 

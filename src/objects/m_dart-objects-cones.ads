@@ -3,8 +3,12 @@
 --
 --  Internally the unit cone of radius 1 at y = 0 narrowing linearly to the
 --  radius Ratio = Top_Radius / Base_Radius at y = 1 (0 for a cone with its
---  apex at y = 1), placed by a frame from Base to Top.  (u, v) as for the
---  cylinder.  Only a capped cone is closed (the apex needs no cap).
+--  apex at y = 1), placed by a frame from Base to Top (as for the
+--  cylinder, x and z scaled by Base_Radius).  (u, v) and dP/du as for the
+--  cylinder, the top cap's position scaled by its own radius (its (u, v)
+--  is (½, ½) when that is 0).  The normal is outward, the gradient of
+--  x² + z² − s (y)², s the radius at height y; at the apex it is the
+--  axis.  Only a capped cone is closed (the apex needs no cap).
 
 with M_Dart.Transformations;
 
@@ -18,11 +22,14 @@ package M_Dart.Objects.Cones is
       Top         : Point3D;
       Top_Radius  : LARGE_FLOAT;
       Open        : Boolean) return Object_Access
-     with Pre => Base_Radius > 0.0 and then Top_Radius >= 0.0
+     with Pre => Base_Radius >= 0.0 and then Top_Radius >= 0.0
+                 and then LARGE_FLOAT'Max (Base_Radius, Top_Radius) > 0.0
                  and then Distance (Base, Top) > 0.0;
    --  Scene defaults: base (0, 0, 0) radius 1, top (0, 1, 0) radius 0,
    --  capped.  A Top_Radius above Base_Radius is allowed (a frustum
-   --  widening upwards).
+   --  widening upwards), and so is a Base_Radius of 0 (a cone with its
+   --  apex at Base): it is then made from Top to Base, so that u runs the
+   --  other way round the axis, while v is still 0 at Base.
 
    overriding function Intersect
      (Obj : Cone; R : Ray; T_Min, T_Max : LARGE_FLOAT;
@@ -40,6 +47,8 @@ private
       Frame : Transformations.Transformation;
       Ratio : LARGE_FLOAT;
       Open  : Boolean;
+      Flipped : Boolean;
+      --  The frame goes from Top to Base (Base_Radius = 0).
       Box   : Bounding_Box;
    end record;
 end M_Dart.Objects.Cones;

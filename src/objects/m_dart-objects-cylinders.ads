@@ -1,10 +1,17 @@
 --  Book chapter 8.4: the cylinder, open (a tube) or capped (a solid).
 --
 --  Internally the unit cylinder x² + z² = 1, 0 <= y <= 1, placed by a frame
---  that maps y to the axis from Base to Top and scales x, z by the radius.
---  (u, v) on the side: u the angle around the axis / 2 pi, v the height
---  (0 at Base, 1 at Top); on a cap: u, v the planar position on the cap
---  scaled to [0, 1]².  Only a capped cylinder is closed.
+--  that maps y to the axis from Base to Top and scales x, z by the radius;
+--  the frame's x and z are the images of x and z under the smallest
+--  rotation taking y to the axis (for the default axis, x and z
+--  themselves).  In those local coordinates, (u, v) on the side: u =
+--  ½ + atan2 (x, z) / 2 pi, the angle around the axis as for the sphere,
+--  v the height (0 at Base, 1 at Top), dP/du = 2 pi (z, 0, -x) mapped by
+--  the frame; on a cap: ((x + 1) / 2, (z + 1) / 2), dP/du = 2 · (frame x).
+--  The normal is outward on every part, for an open cylinder too (seen
+--  from inside, it points away from the viewer).  Only a capped cylinder
+--  is closed; its solid is the slab between the caps intersected with the
+--  infinite cylinder, so any line crosses it an even number of times.
 
 with M_Dart.Transformations;
 

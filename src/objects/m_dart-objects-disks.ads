@@ -1,8 +1,13 @@
 --  A flat disk, or an annulus when Hole > 0: the points of the plane
 --  through Center perpendicular to Normal whose distance from Center is
---  between Hole and Radius.  One-sided in geometry only: its normal is
---  Normal.  Not closed.  (u, v): u the angle around Normal / 2 pi, v =
---  (Radius − r) / (Radius − Hole) (0 on the rim).
+--  between Hole and Radius, both rims included.  One-sided in geometry
+--  only: its normal is Normal, from either side.  Not closed.  In the
+--  frame (x, Normal, z) whose x and z are the images of the axes x and z
+--  under the smallest rotation taking y to Normal (for Normal = y, x and z
+--  themselves): u = ½ + atan2 (x, z) / 2 pi, the angle around Normal as
+--  for the sphere, v = (Radius − r) / (Radius − Hole) (0 on the rim, 1 on
+--  the hole or at the centre); dP/du = 2 pi (z·X − x·Z) with X, Z the
+--  frame's axes (2 pi Radius · X at the centre, where it vanishes).
 
 package M_Dart.Objects.Disks is
 

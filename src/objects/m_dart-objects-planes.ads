@@ -1,7 +1,11 @@
 --  The infinite plane of the points p with Normal · p = Distance.  For CSG
 --  it is the half-space behind it (the side its normal points away from),
 --  as in POV-Ray.  (u, v): the coordinates of the hit along two fixed unit
---  tangents of the plane, taken modulo 1 (so textures repeat every unit).
+--  tangents U, V of the plane, taken modulo 1 (so textures repeat every
+--  unit): the images of x and z under the smallest rotation taking y to
+--  the normal, so a floor (normal +y) has (u, v) = (x, z) mod 1.
+--  dP/du = U.  The normal is the plane's from either side (outward of the
+--  half-space).
 
 package M_Dart.Objects.Planes is
 

@@ -241,13 +241,21 @@ package body M_Dart.Objects.Shape_Support is
       C := OX * OX + OZ * OZ - S0 * S0;
       if A /= 0.0 then
          Disc := HB * HB - A * C;
+         if abs Disc <= 8.0 * LARGE_FLOAT'Model_Epsilon
+                         * (HB * HB + abs (A * C))
+         then
+            --  Zero within its rounding error: the line touches the
+            --  quadric (a tangent ray), whichever sign rounding gave.
+            Disc := 0.0;
+         end if;
          if Disc >= 0.0 then
             Real_Roots := True;
             Q := -(HB + (if HB >= 0.0 then Sqrt (Disc) else -Sqrt (Disc)));
-            if Q = 0.0 then
-               --  HB = 0 and A·C = 0, so C = 0: the double root 0.
-               R1 := 0.0;
-               R2 := 0.0;
+            if Disc = 0.0 then
+               --  The double root, once (Q / A and C / Q may differ in the
+               --  last place).
+               R1 := -HB / A;
+               R2 := R1;
             else
                R1 := LARGE_FLOAT'Min (Q / A, C / Q);
                R2 := LARGE_FLOAT'Max (Q / A, C / Q);

@@ -140,6 +140,19 @@ package body M_Dart.Objects.Tori is
                   end;
                end loop;
             end if;
+            if not Crossing (I) then
+               --  The quartic only touches zero here; the torus proper may
+               --  still be crossed, where both factors vanish together (a
+               --  spindle torus's poles, on the axis): look at the sign of
+               --  (ρ − R)² + y² − r² on either side.
+               declare
+                  Delta_S : constant LARGE_FLOAT := 1.0E-6 * Outer;
+               begin
+                  Crossing (I) :=
+                    (Tube (Obj, O + D * (S - Delta_S)) < 0.0)
+                    /= (Tube (Obj, O + D * (S + Delta_S)) < 0.0);
+               end;
+            end if;
             T := T0 + S / L;
             if T > T_Min and then T < T_Max
               and then abs Tube (Obj, Q) <= abs

@@ -144,7 +144,9 @@ package body M_Dart.Rendering is
          end loop;
       end Render_Row;
 
-      task type Worker;
+      task type Worker with Storage_Size => 64 * 2 ** 20;
+      --  A deep stack: a CSG level keeps tens of kilobytes of crossings
+      --  per ray, and CSG and instances nest.
       task body Worker is
          Row : Integer;
       begin

@@ -135,6 +135,224 @@ package body M_Dart.Polynomials.Tests is
       end loop;
    end Test_Random_Roots;
 
+   ---------------------------
+   -- Cubics and quartics   --
+   ---------------------------
+
+   type Value_Array is array (Positive range <>) of LARGE_FLOAT;
+
+   function From_Roots (Lead : LARGE_FLOAT; Roots : Value_Array)
+     return Polynomial
+   is
+      Result : Polynomial := [0 => Lead, others => 0.0];
+   begin
+      --  Multiply by (t − r) for each root: the coefficients are rounded
+      --  once per product, which moves a simple root by a few eps times
+      --  its condition number.
+      for R of Roots loop
+         for I in reverse 1 .. 4 loop
+            Result (I) := Result (I - 1) - R * Result (I);
+         end loop;
+         Result (0) := -R * Result (0);
+      end loop;
+      return Result;
+   end From_Roots;
+   --  Lead · Π (t − Roots (i)), as coefficients by power.
+
+   procedure Check_Roots
+     (Actual : Root_Array; Count : Natural; Expected : Value_Array;
+      Relative : LARGE_FLOAT; Message : String) is
+   begin
+      Assert (Count = Expected'Length, Message & ": expected"
+              & Expected'Length'Image & " roots, got" & Count'Image);
+      for I in Expected'Range loop
+         Assert_Near (Actual (I - Expected'First + 1), Expected (I),
+                      Relative * LARGE_FLOAT'Max (abs Expected (I), 1.0E-300),
+                      Message & ", root" & I'Image);
+      end loop;
+      for I in Count + 1 .. Actual'Last loop
+         Assert_Near (Actual (I), 0.0, Exact,
+                      Message & ", unused entry" & I'Image);
+      end loop;
+   end Check_Roots;
+   --  Each root to Relative of its own size.
+
+   procedure Cubic
+     (P : Polynomial; Expected : Value_Array; Relative : LARGE_FLOAT;
+      Message : String)
+   is
+      Roots : Root_Array;
+      Count : Natural;
+   begin
+      Solve_Cubic (P (3), P (2), P (1), P (0), Roots, Count);
+      Check_Roots (Roots, Count, Expected, Relative, Message);
+   end Cubic;
+
+   procedure Quartic
+     (P : Polynomial; Expected : Value_Array; Relative : LARGE_FLOAT;
+      Message : String)
+   is
+      Roots : Root_Array;
+      Count : Natural;
+   begin
+      Solve_Quartic (P (4), P (3), P (2), P (1), P (0), Roots, Count);
+      Check_Roots (Roots, Count, Expected, Relative, Message);
+   end Quartic;
+
+   procedure Test_Cubic (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+   begin
+      --  (t − 1)(t − 2)(t − 3) = t³ − 6t² + 11t − 6.
+      Cubic ([-6.0, 11.0, -6.0, 1.0, 0.0], [1.0, 2.0, 3.0], 1.0E-14,
+             "(t - 1)(t - 2)(t - 3)");
+      --  2 (t + 1)(t − ½)(t − 4) = 2t³ − 7t² − 5t + 4.
+      Cubic ([4.0, -5.0, -7.0, 2.0, 0.0], [-1.0, 0.5, 4.0], 1.0E-14,
+             "2 (t + 1)(t - 1/2)(t - 4)");
+      --  t³ − 8: one real root, 2 (the others are −1 ± i√3).
+      Cubic ([-8.0, 0.0, 0.0, 1.0, 0.0], [2.0], 1.0E-15, "t³ - 8");
+      --  (t − 1)² (t + 2) = t³ − 3t + 2: the double root once.
+      Cubic ([2.0, -3.0, 0.0, 1.0, 0.0], [-2.0, 1.0], 1.0E-8,
+             "(t - 1)² (t + 2)");
+      --  (t − 1)³: once, to about eps^(1/3).
+      Cubic ([-1.0, 3.0, -3.0, 1.0, 0.0], [1.0], 1.0E-4, "(t - 1)³");
+      --  t³: the triple root 0.
+      Cubic ([0.0, 0.0, 0.0, 1.0, 0.0], [0.0], Exact, "t³");
+      --  2t³ − 2t = 2t (t − 1)(t + 1).
+      Cubic ([0.0, -2.0, 0.0, 2.0, 0.0], [-1.0, 0.0, 1.0], 1.0E-15,
+             "2t³ - 2t");
+      --  A = 0: the quadratic t² − 3t + 2.
+      Cubic ([2.0, -3.0, 1.0, 0.0, 0.0], [1.0, 2.0], Exact, "A = 0");
+      --  (t − 1E-3)(t − 1)(t − 1E3) = t³ − 1001.001 t² + 1001.001 t − 1:
+      --  each root to 1E-12 of its size.
+      Cubic (From_Roots (1.0, [1.0E-3, 1.0, 1.0E3]), [1.0E-3, 1.0, 1.0E3],
+             1.0E-12, "roots 1E-3, 1, 1E3");
+      Cubic (From_Roots (-3.0, [-1.0E4, 2.0E-5, 7.0]), [-1.0E4, 2.0E-5, 7.0],
+             1.0E-11, "roots -1E4, 2E-5, 7, leading -3");
+   end Test_Cubic;
+
+   procedure Test_Quartic (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Roots    : Root_Array;
+      Count    : Natural;
+      Crossing : Root_Flags;
+   begin
+      --  (t − 1)(t − 2)(t − 3)(t − 4) = t⁴ − 10t³ + 35t² − 50t + 24.
+      Quartic ([24.0, -50.0, 35.0, -10.0, 1.0], [1.0, 2.0, 3.0, 4.0],
+               1.0E-13, "1, 2, 3, 4");
+      --  The default torus along the x axis from -5: (t − 3.75)(t − 6.25)
+      --  = u + 23.4375 and (t − 4.25)(t − 5.75) = u + 24.4375 with u =
+      --  t² − 10t; their product is t⁴ − 20t³ + 147.875t² − 478.75t +
+      --  572.75390625 (every number exact in binary).
+      Quartic ([572.753_906_25, -478.75, 147.875, -20.0, 1.0],
+               [3.75, 4.25, 5.75, 6.25], 1.0E-13, "the torus along x");
+      --  (t − 1)² (t − 2)(t − 3) = t⁴ − 7t³ + 17t² − 17t + 6: the double
+      --  root once, to about sqrt (eps).
+      Quartic ([6.0, -17.0, 17.0, -7.0, 1.0], [1.0, 2.0, 3.0], 1.0E-7,
+               "(t - 1)² (t - 2)(t - 3)");
+      --  (t + 5)² (t − 7)² = (t² − 2t − 35)² = t⁴ − 4t³ − 66t² + 140t + 1225.
+      Quartic ([1225.0, 140.0, -66.0, -4.0, 1.0], [-5.0, 7.0], 1.0E-7,
+               "two double roots");
+      --  A double root whose coefficients are rounded: (t − 0.1)² (t − 2)
+      --  (t + 3).
+      Quartic (From_Roots (1.0, [0.1, 0.1, 2.0, -3.0]), [-3.0, 0.1, 2.0],
+               1.0E-7, "rounded double root 0.1");
+      --  (t − 2)⁴: once, to about eps^(1/4).
+      Quartic ([16.0, -32.0, 24.0, -8.0, 1.0], [2.0], 1.0E-3, "(t - 2)⁴");
+      --  (t² + 1)(t − 1)(t + 3) = t⁴ + 2t³ − 2t² + 2t − 3.
+      Quartic ([-3.0, 2.0, -2.0, 2.0, 1.0], [-3.0, 1.0], 1.0E-14,
+               "two real, two complex");
+      Quartic ([1.0, 0.0, 0.0, 0.0, 1.0], [1 .. 0 => 0.0], Exact, "t⁴ + 1");
+      --  (t² + 1)(t² + 4).
+      Quartic ([4.0, 0.0, 5.0, 0.0, 1.0], [1 .. 0 => 0.0], Exact,
+               "(t² + 1)(t² + 4)");
+      --  t⁴ − t² = t² (t − 1)(t + 1): 0 where it touches zero.
+      Quartic ([0.0, 0.0, -1.0, 0.0, 1.0], [-1.0, 0.0, 1.0], 1.0E-15,
+               "t⁴ - t²");
+      Quartic ([0.0, 0.0, 0.0, 0.0, 5.0], [0.0], Exact, "5 t⁴");
+      --  A = 0: the cubic (t − 1)(t − 2)(t − 3).
+      Quartic ([-6.0, 11.0, -6.0, 1.0, 0.0], [1.0, 2.0, 3.0], 1.0E-14,
+               "A = 0");
+      --  Widely separated roots, each to 1E-11 of its size.
+      Quartic (From_Roots (1.0, [1.0E-4, 1.0, 1.0E2, 1.0E4]),
+               [1.0E-4, 1.0, 1.0E2, 1.0E4], 1.0E-11, "1E-4 .. 1E4");
+      Quartic (From_Roots (2.0, [-1.0E6, 1.0E-6, 1.0E-3, 1.0]),
+               [-1.0E6, 1.0E-6, 1.0E-3, 1.0], 1.0E-11, "-1E6 .. 1E-6");
+      --  Roots_Between: only the roots in the open interval.
+      Roots_Between ([24.0, -50.0, 35.0, -10.0, 1.0], 1.5, 3.5, Roots, Count,
+                     Crossing);
+      Check_Roots (Roots, Count, [2.0, 3.0], 1.0E-14, "roots in (1.5, 3.5)");
+      Assert (Crossing (1) and then Crossing (2), "simple roots cross");
+      Roots_Between ([24.0, -50.0, 35.0, -10.0, 1.0], 2.0, 4.0, Roots, Count,
+                     Crossing);
+      Check_Roots (Roots, Count, [3.0], 1.0E-14, "roots in (2, 4), open");
+      --  (t − 1)² (t − 3) = t³ − 5t² + 7t − 3: 1 touches, 3 crosses.
+      Roots_Between ([-3.0, 7.0, -5.0, 1.0, 0.0], 0.0, 5.0, Roots, Count,
+                     Crossing);
+      Check_Roots (Roots, Count, [1.0, 3.0], 1.0E-8, "touch and cross");
+      Assert (not Crossing (1) and then Crossing (2),
+              "the double root touches, the simple one crosses");
+      --  t² − 1E-20 has the roots ±1E-10; when the constant is known only
+      --  to 1E-18, the minimum at 0 is zero within that: one touch.
+      Roots_Between ([-1.0E-20, 0.0, 1.0, 0.0, 0.0], -1.0, 1.0, Roots, Count,
+                     Crossing);
+      Check_Roots (Roots, Count, [-1.0E-10, 1.0E-10], 1.0E-14,
+                   "exact t² - 1E-20");
+      Roots_Between ([-1.0E-20, 0.0, 1.0, 0.0, 0.0], -1.0, 1.0, Roots, Count,
+                     Crossing, Uncertainty => [1.0E-18, 0.0, 0.0, 0.0, 0.0]);
+      Assert (Count = 1 and then not Crossing (1)
+              and then abs Roots (1) < 1.0E-15,
+              "uncertain t² - 1E-20: one touching root at 0, got"
+              & Count'Image);
+      Roots_Between ([3.0, 0.0, 0.0, 0.0, 0.0], -1.0, 1.0, Roots, Count,
+                     Crossing);
+      Assert (Count = 0, "a constant has no roots");
+   end Test_Quartic;
+
+   procedure Test_Random_Quartics (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Source : Random_Source := Make (4_4);
+      R      : Value_Array (1 .. 4);
+      Lead   : LARGE_FLOAT;
+      Sorted : Boolean;
+   begin
+      for I in 1 .. 3_000 loop
+         --  Four roots in [-10, 10] at least 0.1 apart, sorted; the
+         --  rounding of the coefficients moves each by less than
+         --  eps · Σ |a_i| |r|^i / |p'(r)| <= about 1E-10 here.
+         loop
+            for J in R'Range loop
+               Uniform (Source, -10.0, 10.0, R (J));
+            end loop;
+            for J in 2 .. 4 loop
+               for K in reverse J .. 4 loop
+                  if R (K - 1) > R (K) then
+                     declare
+                        Swap : constant LARGE_FLOAT := R (K);
+                     begin
+                        R (K) := R (K - 1);
+                        R (K - 1) := Swap;
+                     end;
+                  end if;
+               end loop;
+            end loop;
+            Sorted := (for all J in 2 .. 4 => R (J) - R (J - 1) > 0.1);
+            exit when Sorted;
+         end loop;
+         Uniform (Source, 0.5, 2.0, Lead);
+         if I mod 2 = 0 then
+            Lead := -Lead;
+         end if;
+         Quartic (From_Roots (Lead, R), R, 1.0E-9,
+                  "random quartic" & I'Image);
+         Cubic (From_Roots (Lead, R (1 .. 3)), R (1 .. 3), 1.0E-10,
+                "random cubic" & I'Image);
+         --  With R (2) doubled: three distinct roots, the double once.
+         Quartic (From_Roots (Lead, [R (1), R (2), R (2), R (4)]),
+                  [R (1), R (2), R (4)], 1.0E-6,
+                  "random quartic with a double root" & I'Image);
+      end loop;
+   end Test_Random_Quartics;
+
    overriding procedure Register_Tests (T : in out Case_Type) is
    begin
       Register_Routine (T, Test_Two_Roots'Access, "two roots by hand");
@@ -144,6 +362,12 @@ package body M_Dart.Polynomials.Tests is
                         "D < 0, D = 0, A = 0, A = B = 0");
       Register_Routine (T, Test_Random_Roots'Access,
                         "roots of 5000 constructed quadratics");
+      Register_Routine (T, Test_Cubic'Access,
+                        "cubics from known roots: double, triple, wide");
+      Register_Routine (T, Test_Quartic'Access,
+                        "quartics from known roots, Roots_Between");
+      Register_Routine (T, Test_Random_Quartics'Access,
+                        "3000 random cubics and quartics, double roots");
    end Register_Tests;
 
    function Suite return AUnit.Test_Suites.Access_Test_Suite is

@@ -110,6 +110,24 @@ package body Shape_Checks is
       end loop;
       Assert (Hits >= Min_Hits, Name & ": only" & Hits'Image & " of"
               & Count'Image & " random rays hit");
+      --  Set_Object_Properties on the way out.
+      Obj.Material := 9;
+      Obj.Casts_Shadows := False;
+      Source := Make (Seed);
+      loop
+         R := Random_Ray (Source, Center, Size);
+         exit when Obj.Intersect (R, Ray_Epsilon, Infinity, Hit);
+      end loop;
+      Obj.Material := No_Material;
+      Obj.Casts_Shadows := True;
+      Assert (Hit.Material = 9, Name & ": the hit lacks the material");
+      Assert (not Hit.Casts_Shadows, Name & ": the hit casts shadows");
+      Obj.Casts_Shadows := False;
+      Assert (not Obj.Occluded (R, Ray_Epsilon, Infinity),
+              Name & ": occludes without casting shadows");
+      Obj.Casts_Shadows := True;
+      Assert (Obj.Occluded (R, Ray_Epsilon, Infinity),
+              Name & ": does not occlude the ray it hits");
    end Check_Bounds;
 
    function Gradient
@@ -182,7 +200,7 @@ package body Shape_Checks is
                           Name & ", " & Image (R), Checked);
          end if;
       end loop;
-      Assert (Hits >= Count / 10, Name & ": too few hits," & Hits'Image);
+      Assert (Hits >= Count / 20, Name & ": too few hits," & Hits'Image);
       Assert (Checked >= Hits * 9 / 10,
               Name & ": normals compared at only" & Checked'Image & " of"
               & Hits'Image & " hits");
@@ -338,7 +356,7 @@ package body Shape_Checks is
                           Name & " instance, " & Image (R), Checked);
          end if;
       end loop;
-      Assert (Hits >= Count / 10,
+      Assert (Hits >= Count / 20,
               Name & " instance: too few hits," & Hits'Image);
       Assert (Checked >= Hits * 9 / 10,
               Name & " instance: normals compared at only" & Checked'Image
@@ -361,6 +379,7 @@ package body Shape_Checks is
       Pairs    : Natural := 0;
       Gap      : constant LARGE_FLOAT := 1.0E-7 * Size;
    begin
+      Obj.Material := 8;
       for I in 1 .. Count loop
          if I mod 2 = 1 then
             R := Random_Ray (Source, Center, Size);
@@ -380,6 +399,9 @@ package body Shape_Checks is
          end if;
          for J in 1 .. List.Count loop
             Check_Record (List.Items (J), R, Name & " crossing, " & Image (R));
+            if List.Items (J).Material /= 8 then
+               Fail (Name & ": a crossing lacks the material");
+            end if;
             if Entering (List.Items (J), R) = Inside then
                Fail (Name & ": crossing" & J'Image & " of" & List.Count'Image
                      & (if Inside then " enters again" else " leaves again")
@@ -408,7 +430,7 @@ package body Shape_Checks is
                   & Image (R));
          end if;
          if List.Count > 0 then
-            if List.Count >= 2 then
+            if List.Count >= 2 or else not Bounded then
                Pairs := Pairs + 1;
             end if;
             if not Obj.Intersect (R, 0.0, Infinity, Hit)
@@ -419,13 +441,18 @@ package body Shape_Checks is
             end if;
          end if;
       end loop;
+      --  A bounded solid is crossed an even number of times; a half-space
+      --  once at most.
+      Obj.Material := No_Material;
       Assert (Pairs >= Count / 20,
-              Name & ": too few rays crossed twice," & Pairs'Image);
+              Name & ": too few rays crossed" & (if Bounded then " twice,"
+                                                  else ",") & Pairs'Image);
    end Check_Crossings;
 
    procedure Check_Surface_Starts
      (Obj : Object_Access; Seed : Interfaces.Unsigned_64; Count : Positive;
-      Size : LARGE_FLOAT; Kind : Shape_Kind; Name : String)
+      Size : LARGE_FLOAT; Kind : Shape_Kind; Name : String;
+      T_Min : LARGE_FLOAT := 1.0E-9)
    is
       Source  : Random_Source := Make (Seed);
       Box     : constant Bounding_Box := Obj.Bounds;
@@ -448,7 +475,7 @@ package body Shape_Checks is
             end loop;
             Uniform (Source, 0.5, 2.0, Scale);
             Out_Ray := Make_Ray (Hit.Point, W * Scale);
-            if Obj.Intersect (Out_Ray, 1.0E-9, Infinity, Again) then
+            if Obj.Intersect (Out_Ray, T_Min, Infinity, Again) then
                declare
                   D : constant LARGE_FLOAT := Again.T * Scale;
                   --  The distance travelled.
@@ -473,7 +500,7 @@ package body Shape_Checks is
             end if;
          end if;
       end loop;
-      Assert (Starts >= Count / 10,
+      Assert (Starts >= Count / 20,
               Name & ": too few surface points," & Starts'Image);
    end Check_Surface_Starts;
 

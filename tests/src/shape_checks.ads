@@ -46,7 +46,9 @@ package Shape_Checks is
      (Obj : Object_Access; Seed : Interfaces.Unsigned_64; Count : Positive;
       Size : LARGE_FLOAT; Name : String; Min_Hits : Natural := 100);
    --  Every hit of Count random rays lies in Obj.Bounds (to 1E-9), and is a
-   --  complete record (Check_Record); at least Min_Hits of them hit.
+   --  complete record (Check_Record); at least Min_Hits of them hit.  Then,
+   --  with Obj's Material set to 9 and Casts_Shadows to False (restored
+   --  afterwards), a hit carries both and Occluded is False.
 
    procedure Check_Surface
      (Obj : Object_Access; F : Surface_Function; Inside : Membership;
@@ -74,7 +76,7 @@ package Shape_Checks is
    --  alternate between entering and leaving, the first enters exactly
    --  when the origin is outside, Contains agrees at every midpoint
    --  between consecutive crossings and past the last, and the first
-   --  crossing is Intersect's hit.
+   --  crossing is Intersect's hit.  The crossings carry Obj's material.
 
    type Shape_Kind is (Flat, Open_Curved, Closed);
    --  Flat: a plane, disk, rectangle, triangle; Open_Curved: an open
@@ -82,9 +84,11 @@ package Shape_Checks is
 
    procedure Check_Surface_Starts
      (Obj : Object_Access; Seed : Interfaces.Unsigned_64; Count : Positive;
-      Size : LARGE_FLOAT; Kind : Shape_Kind; Name : String);
+      Size : LARGE_FLOAT; Kind : Shape_Kind; Name : String;
+      T_Min : LARGE_FLOAT := 1.0E-9);
    --  From Count random hit points, rays with T_Min = 1E-9 (far below
-   --  Ray_Epsilon, so that self-intersection is not hidden): going out
+   --  Ray_Epsilon, so that self-intersection is not hidden; the torus is
+   --  also tested from 0): going out
    --  (Geometric_Normal · D >= 0.1 |D|) they never hit again closer than
    --  1E-3 (a legitimate re-hit of a surface of curvature κ needs
    --  t >= 0.2 / κ); going in (<= -0.1 |D|)
