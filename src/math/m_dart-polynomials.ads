@@ -2,8 +2,9 @@ with M_Dart.StdTypes; use M_Dart.StdTypes;
 
 --  The real roots of low-degree polynomials, for ray-surface intersections:
 --  quadratics for spheres and other quadrics (chapter 7), cubics and
---  quartics for the torus (chapter 8.6).  Every solver returns the real roots sorted in
---  ascending order, in the first Count entries of a Root_Array.
+--  quartics for the torus (chapter 8.6).  Every solver returns the real
+--  roots sorted in ascending order, in the first Count entries of a
+--  Root_Array.
 
 package M_Dart.Polynomials is
 

@@ -14,8 +14,10 @@ package body M_Dart.Objects.Shape_Support is
       --  problem for an axis below the xz-plane to one above it, where the
       --  formula below has no cancellation.
       AX : constant LARGE_FLOAT := GetX (Axis);
-      AY : constant LARGE_FLOAT := (if Flip then -GetY (Axis) else GetY (Axis));
-      AZ : constant LARGE_FLOAT := (if Flip then -GetZ (Axis) else GetZ (Axis));
+      AY : constant LARGE_FLOAT :=
+        (if Flip then -GetY (Axis) else GetY (Axis));
+      AZ : constant LARGE_FLOAT :=
+        (if Flip then -GetZ (Axis) else GetZ (Axis));
       H  : constant LARGE_FLOAT := 1.0 / (1.0 + AY);
       --  The rotation about y × a by the angle between y and a
       --  (Rodrigues: R = I + K + K² / (1 + y·a), K = [y × a]x) applied to x

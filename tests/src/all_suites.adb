@@ -16,6 +16,9 @@ with M_Dart.Images.HDR.Tests;
 with M_Dart.Images.Files.Tests;
 with M_Dart.Objects.CSG.Tests;
 with Shape_Suites;
+with M_Dart.Objects.Meshes.Tests;
+with M_Dart.Mesh_Files.Tests;
+with M_Dart.Scene_Files.Tests;
 
 package body All_Suites is
 
@@ -41,6 +44,9 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Images.Files.Tests.Suite);
       Result.Add_Test (M_Dart.Objects.CSG.Tests.Suite);
       Result.Add_Test (Shape_Suites.Suite);
+      Result.Add_Test (M_Dart.Objects.Meshes.Tests.Suite);
+      Result.Add_Test (M_Dart.Mesh_Files.Tests.Suite);
+      Result.Add_Test (M_Dart.Scene_Files.Tests.Suite);
       return Result;
    end Suite;
 

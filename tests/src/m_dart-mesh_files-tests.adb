@@ -481,7 +481,8 @@ package body M_Dart.Mesh_Files.Tests is
              & LE (4, 1) & LE (2, 1) & LE (0, 2)
              & LE (5, 1) & LE (2, 1) & LE (1, 2)
              & LE (11, 4)
-             & LE (0, 4) & LE (1, 4) & LE (2, 4) & LE (3, 4) & LE (Minus_One, 4)
+             & LE (0, 4) & LE (1, 4) & LE (2, 4) & LE (3, 4)
+             & LE (Minus_One, 4)
              & LE (2, 4) & LE (3, 4) & LE (4, 4) & LE (4, 4) & LE (5, 4)
              & LE (0, 4));
       Data := Load_File (Strips);
@@ -622,6 +623,11 @@ package body M_Dart.Mesh_Files.Tests is
       Write (Path, ASCII_Start & "0 0 0 1 0 0 0 1 0" & LF & "2 0 1" & LF);
       Expect_Error (Path, Path & ":11: face with 2 vertices (3 or more"
                     & " needed)");
+      Write (Path, ASCII_Start & "0 0 0 1 0 0 0 1 0" & LF & "-1 0 1" & LF);
+      Expect_Error (Path, Path & ":11: bad list length -1");
+      Write (Path, ASCII_Start & "0 0 0 1 0 0 0 1 0" & LF
+             & "4000000000 0 1 2" & LF);
+      Expect_Error (Path, Path & ":11: bad list length 4000000000");
       Write (Path, ASCII_Start & "0 0 0 1 0 0 0 1 0" & LF & "3 0 1" & LF);
       Expect_Error (Path, Path & ":11: truncated data in element 'face'"
                     & " (item 1 of 1)");

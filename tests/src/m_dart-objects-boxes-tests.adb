@@ -41,7 +41,8 @@ package body M_Dart.Objects.Boxes.Tests is
       Assert_Near (Hit.DPDU, V (2.0, 0.0, 0.0), 0.0, "+z face dP/du");
       --  A direction of length 2 halves t.
       Expect_Hit (C, Make_Ray (P (0.0, 0.5, 5.0), V (0.0, 0.0, -2.0)), 2.0,
-                  P (0.0, 0.5, 1.0), N (0.0, 0.0, 1.0), "direction of length 2");
+                  P (0.0, 0.5, 1.0), N (0.0, 0.0, 1.0),
+                  "direction of length 2");
       --  From the centre along +x: the +x face from inside, outward normal;
       --  u from y, v from z, both 0.5; dP/du = (0, 2, 0).
       Hit := Hit_Of (C, Make_Ray (P (0.0, 0.0, 0.0), V (1.0, 0.0, 0.0)),

@@ -623,7 +623,8 @@ package body M_Dart.Objects.Meshes.Tests is
                           < 1.0E-6
                then
                   Faces := Faces + 1;
-                  if ((Corners (J) - Corners (I)) ** (Corners (K) - Corners (I)))
+                  if ((Corners (J) - Corners (I))
+                      ** (Corners (K) - Corners (I)))
                     * To_Vector (Corners (I)) > 0.0
                   then
                      Triangles (3 * Faces - 2 .. 3 * Faces) := [I, J, K];
@@ -748,7 +749,8 @@ package body M_Dart.Objects.Meshes.Tests is
       --  Normals against the winding: turned into the geometric normal's
       --  hemisphere.
       Expect_Hit (Create (Make_Data (Roof_Positions (1 .. 9), [0, 1, 2],
-                                     Normals => [0.0, 0.0, -1.0, 0.0, 0.0, -1.0,
+                                     Normals => [0.0, 0.0, -1.0,
+                                                 0.0, 0.0, -1.0,
                                                  0.0, 0.0, -1.0]), True),
                   Quarter, 0.0, Infinity, Hit, "reversed file normals");
       Assert_Near (Hit.Normal, N (0.0, 0.0, 1.0), 1.0E-6,

@@ -137,13 +137,16 @@ package body M_Dart.Objects.Tori.Tests is
       Expect_Miss (C, Make_Ray (P (1.25 + 1.0E-9, 0.0, -5.0),
                                 V (0.0, 0.0, 1.0)),
                    "1E-9 outside the silhouette");
-      --  The inner silhouette x = 0.75 touches the hole's wall from
-      --  inside the hole at (0.75, 0, 0)... after crossing the tube around
-      --  (0, 0, -1) from z = -1.25 (the annulus in y = 0 holds the line
-      --  for 0.75 <= ρ <= 1.25, ρ² = 0.5625 + z²).
-      Expect_Hit (C, Make_Ray (P (0.75, 0.0, -5.0), V (0.0, 0.0, 1.0)),
-                  5.0 - Sqrt (1.5625 - 0.5625), P (0.75, 0.0, -1.0),
-                  N (0.6, 0.0, -0.8), "inner silhouette", Tolerance => 1.0E-12);
+      --  The line x = 0.75 in the plane y = 0, where the torus is the
+      --  annulus 0.75 <= ρ <= 1.25: ρ² = 0.5625 + z², so it enters at
+      --  z = -1 (ρ = 1.25, t = 4; the tube's centre there is (0.6, 0, -0.8)
+      --  and so is the normal), touches the inner equator from inside at
+      --  z = 0 without leaving, and leaves at z = 1, t = 6.
+      Expect_Hit (C, Make_Ray (P (0.75, 0.0, -5.0), V (0.0, 0.0, 1.0)), 4.0,
+                  P (0.75, 0.0, -1.0), N (0.6, 0.0, -0.8),
+                  "along the inner silhouette");
+      Expect_Crossings (C, Make_Ray (P (0.75, 0.0, -5.0), V (0.0, 0.0, 1.0)),
+                        [4.0, 6.0], "along the inner silhouette", 1.0E-12);
       --  Rays starting on the surface.
       Expect_Miss (C, Make_Ray (P (-1.25, 0.0, 0.0), V (-1.0, 0.3, 0.2)),
                    "leaving the outer equator", T_Min => 1.0E-9);

@@ -71,7 +71,8 @@ package body Shape_Checks is
       if Hit.Normal * Hit.Geometric_Normal <= 0.0 then
          Fail (Message & ": shading normal in the other hemisphere");
       end if;
-      if GetX (Hit.UV) not in 0.0 .. 1.0 or else GetY (Hit.UV) not in 0.0 .. 1.0
+      if GetX (Hit.UV) not in 0.0 .. 1.0
+        or else GetY (Hit.UV) not in 0.0 .. 1.0
       then
          Fail (Message & ": (u, v) outside [0, 1]²: " & Image (Hit.UV));
       end if;
@@ -103,8 +104,9 @@ package body Shape_Checks is
             Hits := Hits + 1;
             Check_Record (Hit, R, Name & ", " & Image (R));
             if not Contains (Box, Hit.Point, 1.0E-9 * Size) then
-               Fail (Name & ": hit " & Image (Hit.Point) & " outside the bounds "
-                     & Image (Box) & ", " & Image (R));
+               Fail (Name & ": hit " & Image (Hit.Point)
+                     & " outside the bounds " & Image (Box) & ", "
+                     & Image (R));
             end if;
          end if;
       end loop;
@@ -189,8 +191,9 @@ package body Shape_Checks is
          if Obj.Intersect (R, Ray_Epsilon, Infinity, Hit) then
             Hits := Hits + 1;
             if abs F (Hit.Point) > 1.0E-9 * Size then
-               Fail (Name & ": hit " & Image (Hit.Point) & " is off the surface"
-                     & " by " & Image (F (Hit.Point)) & ", " & Image (R));
+               Fail (Name & ": hit " & Image (Hit.Point)
+                     & " is off the surface by " & Image (F (Hit.Point))
+                     & ", " & Image (R));
             end if;
             if Inside /= null and then not Inside (Hit.Point) then
                Fail (Name & ": hit " & Image (Hit.Point)

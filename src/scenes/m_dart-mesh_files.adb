@@ -59,6 +59,20 @@ package body M_Dart.Mesh_Files is
    -- Mapped files   --
    --------------------
 
+   function Is_File (Path : String) return Boolean;
+   --  Whether Path names an existing ordinary file (False also for names
+   --  the system refuses, such as names with control characters).
+
+   function Is_File (Path : String) return Boolean is
+      use type Ada.Directories.File_Kind;
+   begin
+      return Ada.Directories.Exists (Path)
+        and then Ada.Directories.Kind (Path) = Ada.Directories.Ordinary_File;
+   exception
+      when others =>
+         return False;
+   end Is_File;
+
    procedure Read_Mapped
      (Path : String; Parse : not null access procedure (Text : String));
    --  Call Parse with the whole content of the file Path, memory-mapped.
@@ -68,13 +82,10 @@ package body M_Dart.Mesh_Files is
      (Path : String; Parse : not null access procedure (Text : String))
    is
       use GNATCOLL.Mmap;
-      use type Ada.Directories.File_Kind;
       File   : Mapped_File := Invalid_Mapped_File;
       Region : Mapped_Region := Invalid_Mapped_Region;
    begin
-      if not Ada.Directories.Exists (Path)
-        or else Ada.Directories.Kind (Path) /= Ada.Directories.Ordinary_File
-      then
+      if not Is_File (Path) then
          raise Mesh_Error with Path & ": file not found";
       end if;
       begin
@@ -124,6 +135,22 @@ package body M_Dart.Mesh_Files is
       end loop;
       return "";
    end Folder_Of;
+
+   function Extension_Of (Path : String) return String;
+   --  The text after the last '.' of the file name in Path, in lower
+   --  case ("" without one).
+
+   function Extension_Of (Path : String) return String is
+   begin
+      for I in reverse Path'Range loop
+         exit when Path (I) = '/';
+         if Path (I) = '.' then
+            return Ada.Characters.Handling.To_Lower
+              (Path (I + 1 .. Path'Last));
+         end if;
+      end loop;
+      return "";
+   end Extension_Of;
 
    function Resolve (Folder, Name : String) return String is
      (if Name'Length > 0 and then Name (Name'First) = '/' then Name
@@ -180,7 +207,7 @@ package body M_Dart.Mesh_Files is
          Any_Digit := True;
          if Mantissa = 0 and then D = 0 then
             --  A leading zero: no significant digit yet.
-            if Fraction then
+            if Fraction and then Exponent > -1_000_000 then
                Exponent := Exponent - 1;
             end if;
          elsif Kept < 19 then
@@ -192,7 +219,7 @@ package body M_Dart.Mesh_Files is
          else
             --  A digit beyond what 64 bits hold.
             Exact := Exact and then D = 0;
-            if not Fraction then
+            if not Fraction and then Exponent < 1_000_000 then
                Exponent := Exponent + 1;
             end if;
          end if;
@@ -792,7 +819,7 @@ package body M_Dart.Mesh_Files is
                   Library : constant String :=
                     Resolve (Folder, Text (First .. Last));
                begin
-                  if not Ada.Directories.Exists (Library) then
+                  if not Is_File (Library) then
                      Fail ("material library '" & Library & "' not found");
                   end if;
                   Load_MTL (Library, Materials);
@@ -1199,7 +1226,9 @@ package body M_Dart.Mesh_Files is
             Where : constant Natural := Pos;
             Count : constant LARGE_FLOAT := Read_Value (P.Count_Kind);
          begin
-            if Count < 0.0 then
+            --  Every item takes at least one byte: a longer list cannot
+            --  be in the file.
+            if Count < 0.0 or else Count > LARGE_FLOAT (Text'Length) then
                Fail_Data (Where, "bad list length "
                             & Decimal (Long_Long_Integer (Count)));
             end if;
@@ -1429,8 +1458,7 @@ package body M_Dart.Mesh_Files is
    is
       use type Ada.Real_Time.Time;
       Start     : constant Ada.Real_Time.Time := Ada.Real_Time.Clock;
-      Extension : constant String :=
-        Ada.Characters.Handling.To_Lower (Ada.Directories.Extension (Path));
+      Extension : constant String := Extension_Of (Path);
    begin
       Data.Positions.Clear;
       Data.Normals.Clear;

@@ -10,7 +10,19 @@ with M_Dart.Scenes;
 --     mean 'glass'?)
 --
 --  naming the file, line and column (1-based), and where there is one the
---  likely fix.  Errors in included files name the included file.
+--  likely fix.  Errors in included files name the included file.  Loading
+--  stops at the first error and raises nothing but Scene_Error (a failure
+--  deep in the library becomes a Scene_Error "internal error" at the token
+--  being read).
+--
+--  Features that are read but not yet rendered as written (textures,
+--  non-perspective cameras, samplers, filters and integrators other than
+--  the defaults, environment images, blobs) add lines of the form
+--  "FILE:LINE:COLUMN: warning: ..." to Into.Warnings.
+--
+--  The implementation is in private children: Lexer (tokens, includes),
+--  Parsing (the parser's state, expressions, names) and its children
+--  Statements, Shapes, Looks and Setup.
 
 package M_Dart.Scene_Files is
 
@@ -19,7 +31,8 @@ package M_Dart.Scene_Files is
 
    procedure Load (Path : String; Into : out Scenes.World);
    --  Read the scene file Path (relative file names inside it are relative
-   --  to its folder).
+   --  to its folder).  A file that cannot be read gives "Path: error: not
+   --  found" (or "not a file", "cannot be read (...)").
 
    procedure Load_String
      (Text : String; Name : String; Into : out Scenes.World;

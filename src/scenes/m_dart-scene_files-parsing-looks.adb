@@ -1,0 +1,628 @@
+with Ada.Exceptions;
+with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
+with M_Dart.Images.Files;
+with M_Dart.Lights;
+with M_Dart.Materials;
+with M_Dart.Transformations;
+with M_Dart.Scene_Files.Parsing.Shapes;
+
+package body M_Dart.Scene_Files.Parsing.Looks is
+
+   function Contains_Word (List, Word : String) return Boolean is
+      Start : Natural := List'First;
+   begin
+      for I in List'First .. List'Last + 1 loop
+         if I > List'Last or else List (I) = ' ' then
+            if I > Start and then List (Start .. I - 1) = Word then
+               return True;
+            end if;
+            Start := I + 1;
+         end if;
+      end loop;
+      return False;
+   end Contains_Word;
+
+   function Color_Image (C : RGB_Color) return String is
+     (Image (Value'(3, C.R, C.G, C.B)));
+
+   ------------
+   -- Colors --
+   ------------
+
+   function Plain_Color (P : in out Parser; Name : String) return RGB_Color
+   is
+      Start : constant Positive := P.Pos;
+      V     : constant Vector3D := Vector (P, Name);
+      C     : constant RGB_Color := (GetX (V), GetY (V), GetZ (V));
+   begin
+      if C.R < 0.0 or else C.G < 0.0 or else C.B < 0.0 then
+         Fail (P, Start, "the color '" & Name & "' must not have negative "
+               & "components (got " & Color_Image (C) & ")");
+      end if;
+      return C;
+   end Plain_Color;
+
+   function Texture (P : in out Parser) return RGB_Color;
+   --  An inline or named texture's block, at its kind: its stand-in
+   --  color, with the warning that textures are not rendered yet.
+
+   function Color (P : in out Parser; Name : String) return RGB_Color is
+   begin
+      if Kind (P) = Identifier then
+         declare
+            Word : constant String := Current_Text (P);
+         begin
+            if Contains_Word (Texture_Kinds, Word)
+              and then Peek_Kind (P) = Left_Brace
+            then
+               return Texture (P);
+            elsif P.Symbols.Contains (Word)
+              and then P.Symbols.Element (Word).Kind = Texture_Symbol
+            then
+               Advance (P);
+               return P.Symbols.Element (Word).Color;
+            end if;
+         end;
+      end if;
+      return Plain_Color (P, Name);
+   end Color;
+
+   --------------
+   -- Textures --
+   --------------
+
+   function Texture (P : in out Parser) return RGB_Color is
+      Entered  : constant Boolean := Enter_Level (P);
+      pragma Unreferenced (Entered);
+      What     : constant String := Current_Text (P);
+      Opened   : constant Positive := Block_Open (P, What & " texture");
+      Seen     : Seen_Maps.Map;
+      Pattern  : Transformations.Transformation :=
+        Transformations.Identity;
+      First, Second : RGB_Color;
+      Valid    : constant String :=
+        (if What = "checker" then "even odd size"
+         elsif What = "checker2d" then "even odd scale"
+         elsif What = "image" then "file mapping filter srgb"
+         elsif What in "noise" | "turbulence" then
+            "color1 color2 scale octaves"
+         elsif What = "marble" then "color1 color2 scale turbulence octaves"
+         elsif What = "wood" then "color1 color2 scale rings turbulence"
+         elsif What = "granite" then "color1 color2 scale"
+         else "from to direction");
+      File_At  : Natural := 0;
+      Path     : Unbounded_String;
+      SRGB     : Boolean := True;
+      Result   : RGB_Color;
+   begin
+      if not Contains_Word (Texture_Kinds, What) then
+         Fail (P, Opened, "unknown texture kind '" & What & "'"
+               & Suggestion (What, Texture_Kinds));
+      end if;
+      First := White;
+      Second := Black;
+      while Block_Continues (P, Opened, What & " texture") loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String :=
+              Parameter_Name (P, What & " texture");
+         begin
+            if Contains_Word (Valid, Name)
+              and then not (Name = "scale" and then What /= "checker2d")
+            then
+               Once (P, Seen, Name, Name_At);
+               if Name in "even" | "color1" | "from" then
+                  First := Color (P, Name);
+               elsif Name in "odd" | "color2" | "to" then
+                  Second := Color (P, Name);
+               elsif Name = "size" or else Name = "rings" then
+                  declare
+                     Ignored : constant LARGE_FLOAT :=
+                       Positive_Number (P, Name);
+                  begin
+                     null;
+                  end;
+               elsif Name = "turbulence" then
+                  declare
+                     Ignored : constant LARGE_FLOAT := Non_Negative (P, Name);
+                  begin
+                     null;
+                  end;
+               elsif Name = "octaves" then
+                  declare
+                     Ignored : constant LARGE_FLOAT :=
+                       Whole_Number (P, Name, 1.0, 16.0);
+                  begin
+                     null;
+                  end;
+               elsif Name = "scale" then
+                  declare
+                     Start : constant Positive := P.Pos;
+                     S     : constant Value := Pair (P, Name);
+                  begin
+                     if S.X <= 0.0 or else S.Y <= 0.0 then
+                        Fail (P, Start, "the checker2d 'scale' must be "
+                              & "positive, not " & Image (S));
+                     end if;
+                  end;
+               elsif Name = "direction" then
+                  declare
+                     Ignored : constant Vector3D :=
+                       Nonzero_Vector (P, Name);
+                  begin
+                     null;
+                  end;
+               elsif Name = "file" then
+                  File_At := P.Pos;
+                  Path := To_Unbounded_String
+                    (Path_Of (P, P.Pos, String_Value (P, Name)));
+               elsif Name = "mapping" then
+                  declare
+                     Ignored : constant String :=
+                       Choice (P, "mapping",
+                               "uv planar spherical cylindrical box");
+                  begin
+                     null;
+                  end;
+               elsif Name = "filter" then
+                  declare
+                     Ignored : constant String :=
+                       Choice (P, "texture filter", "bilinear nearest");
+                  begin
+                     null;
+                  end;
+               else
+                  SRGB := Boolean_Value (P, Name);
+               end if;
+            elsif Name in "skew" | "matrix"
+              or else not Shapes.Transform_Parameter (P, Name, Name_At,
+                                                      Pattern)
+            then
+               Unknown_Parameter (P, Name_At, "a " & What & " texture",
+                                  Valid & " translate scale rotate");
+            end if;
+         end;
+      end loop;
+      Advance (P);
+      if What = "image" then
+         if File_At = 0 then
+            Fail (P, Opened, "the image texture needs a 'file'");
+         end if;
+         declare
+            Name : constant String := To_String (Path);
+         begin
+            if not File_Exists (Name) then
+               Fail (P, File_At, "texture file '" & Name & "' not found");
+            elsif not Images.Files.Is_Supported_Input (Name) then
+               Fail (P, File_At, "unknown picture format of '" & Name
+                     & "' (use .png, .ppm, .pfm or .hdr)");
+            end if;
+            declare
+               Img : constant Images.Image := Images.Files.Read (Name);
+               Sum : RGB_Color := Black;
+               N   : constant Natural := Img.Width * Img.Height;
+            begin
+               for Y in 0 .. Img.Height - 1 loop
+                  for X in 0 .. Img.Width - 1 loop
+                     declare
+                        C : constant RGB_Color := Img.Get (X, Y);
+                     begin
+                        Sum := Sum + (if SRGB then C
+                                      else (Linear_To_SRGB (C.R),
+                                            Linear_To_SRGB (C.G),
+                                            Linear_To_SRGB (C.B)));
+                     end;
+                  end loop;
+               end loop;
+               Result := (if N = 0 then Black else Sum / LARGE_FLOAT (N));
+            end;
+         exception
+            when E : Images.Format_Error =>
+               Fail (P, File_At, Ada.Exceptions.Exception_Message (E));
+         end;
+      else
+         Result := (First + Second) * 0.5;
+      end if;
+      Warn (P, Opened, "textures are not rendered yet: this " & What
+            & " is drawn in its average color " & Color_Image (Result));
+      Leave (P);
+      return Result;
+   end Texture;
+
+   procedure Texture_Statement (P : in out Parser) is
+      Name_At : Positive;
+   begin
+      Advance (P);
+      Name_At := P.Pos;
+      Check_New_Name (P, Name_At);
+      Advance (P);
+      if Kind (P) /= Identifier
+        or else not Contains_Word (Texture_Kinds, Current_Text (P))
+      then
+         Fail_Here (P, "expected a texture kind after 'texture "
+                    & Text (P, Name_At) & "', got " & Describe (P, P.Pos)
+                    & (if Kind (P) = Identifier
+                       then Suggestion (Current_Text (P), Texture_Kinds)
+                       else ""));
+      end if;
+      declare
+         C : constant RGB_Color := Texture (P);
+      begin
+         Define (P, Name_At, (Kind => Texture_Symbol, Color => C,
+                              others => <>));
+      end;
+   end Texture_Statement;
+
+   ---------------
+   -- Materials --
+   ---------------
+
+   function Material_Block (P : in out Parser) return Materials.Material is
+      use Materials;
+      What   : constant String := Current_Text (P);
+      Sort   : constant Material_Kind := Material_Kind'Value (What);
+      Opened : constant Positive := Block_Open (P, What & " material");
+      M      : Material := Defaults (Sort);
+      Seen   : Seen_Maps.Map;
+      Phong_Parameters : constant String :=
+        "color diffuse specular exponent specular_color ambient";
+      Valid  : constant String :=
+        (case Sort is
+           when Matte      => "color diffuse ambient",
+           when Phong      => Phong_Parameters,
+           when Reflective => Phong_Parameters
+                              & " reflection reflection_color",
+           when Mirror     => "color",
+           when Glossy     => "color exponent",
+           when Glass      => "ior color absorption",
+           when Metal      => "color roughness",
+           when Plastic    => "color roughness ior",
+           when Emissive   => "color strength two_sided")
+        & " bump bump_scale normal_map";
+   begin
+      while Block_Continues (P, Opened, What & " material") loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String :=
+              Parameter_Name (P, What & " material");
+         begin
+            if not Contains_Word (Valid, Name) then
+               Unknown_Parameter (P, Name_At, "a " & What & " material",
+                                  Valid);
+            end if;
+            Once (P, Seen, Name, Name_At);
+            if Name = "color" then
+               M.Color := Color (P, Name);
+            elsif Name = "specular_color" then
+               M.Specular_Color := Color (P, Name);
+            elsif Name = "reflection_color" then
+               M.Reflection_Color := Color (P, Name);
+            elsif Name = "absorption" then
+               M.Absorption := Plain_Color (P, Name);
+            elsif Name = "diffuse" then
+               M.Diffuse := Non_Negative (P, Name);
+            elsif Name = "ambient" then
+               M.Ambient := Non_Negative (P, Name);
+            elsif Name = "specular" then
+               M.Specular := Non_Negative (P, Name);
+            elsif Name = "exponent" then
+               M.Exponent := Non_Negative (P, Name);
+            elsif Name = "reflection" then
+               M.Reflection := Non_Negative (P, Name);
+            elsif Name = "ior" then
+               M.IOR := Positive_Number (P, Name);
+            elsif Name = "roughness" then
+               declare
+                  Start : constant Positive := P.Pos;
+               begin
+                  M.Roughness := Number (P, Name);
+                  if M.Roughness < 0.0 or else M.Roughness > 1.0 then
+                     Fail (P, Start, "'roughness' must be from 0 to 1, not "
+                           & Image (M.Roughness));
+                  end if;
+               end;
+            elsif Name = "strength" then
+               M.Strength := Non_Negative (P, Name);
+            elsif Name = "two_sided" then
+               M.Two_Sided := Boolean_Value (P, Name);
+            elsif Name = "bump" then
+               declare
+                  Bump_At : constant Positive := P.Pos;
+                  Ignored : RGB_Color;
+               begin
+                  if Kind (P) /= Identifier
+                    or else (not (P.Symbols.Contains (Current_Text (P))
+                                  and then P.Symbols.Element
+                                             (Current_Text (P)).Kind
+                                           = Texture_Symbol)
+                             and then not (Contains_Word (Texture_Kinds,
+                                                          Current_Text (P))
+                                           and then Peek_Kind (P)
+                                                    = Left_Brace))
+                  then
+                     Fail_Here (P, "expected a texture (its name or an "
+                                & "inline texture) after 'bump', got "
+                                & Describe (P, P.Pos)
+                                & (if Kind (P) = Identifier
+                                   then Suggestion
+                                     (Current_Text (P),
+                                      Names_Of (P, Texture_Symbol))
+                                   else ""));
+                  end if;
+                  Ignored := Color (P, Name);
+                  Warn (P, Bump_At, "bump maps are not rendered yet");
+               end;
+            elsif Name = "bump_scale" then
+               declare
+                  Ignored : constant LARGE_FLOAT := Number (P, Name);
+               begin
+                  null;
+               end;
+            else
+               pragma Assert (Name = "normal_map");
+               declare
+                  File_At : constant Positive := P.Pos;
+                  Path    : constant String :=
+                    Path_Of (P, P.Pos, String_Value (P, Name));
+               begin
+                  if not File_Exists (Path) then
+                     Fail (P, File_At, "normal map file '" & Path
+                           & "' not found");
+                  end if;
+                  Warn (P, File_At, "normal maps are not rendered yet");
+               end;
+            end if;
+         end;
+      end loop;
+      Advance (P);
+      return M;
+   end Material_Block;
+
+   procedure Expect_Material_Kind (P : Parser; Context : String) is
+   begin
+      if Kind (P) /= Identifier
+        or else not Contains_Word (Material_Kinds, Current_Text (P))
+      then
+         Fail_Here (P, "expected a material kind " & Context & ", got "
+                    & Describe (P, P.Pos)
+                    & (if Kind (P) = Identifier
+                       then Suggestion (Current_Text (P), Material_Kinds)
+                       else "")
+                    & "; the kinds are "
+                    & "matte, phong, reflective, mirror, glossy, glass, "
+                    & "metal, plastic and emissive");
+      end if;
+   end Expect_Material_Kind;
+
+   procedure Material_Statement (P : in out Parser) is
+      Name_At : Positive;
+   begin
+      Advance (P);
+      Name_At := P.Pos;
+      Check_New_Name (P, Name_At);
+      Advance (P);
+      Expect_Material_Kind (P, "after 'material " & Text (P, Name_At) & "'");
+      declare
+         M  : constant Materials.Material := Material_Block (P);
+         Id : constant Material_Id := Scenes.Add_Material (P.World, M);
+      begin
+         Define (P, Name_At, (Kind => Material_Symbol, Material => Id,
+                              others => <>));
+      end;
+   end Material_Statement;
+
+   function Material_Use (P : in out Parser) return Material_Id is
+   begin
+      if Kind (P) /= Identifier then
+         Fail_Here (P, "expected a material's name or an inline material "
+                    & "(material KIND { ... }) after 'material', got "
+                    & Describe (P, P.Pos));
+      end if;
+      declare
+         Name : constant String := Current_Text (P);
+      begin
+         if Peek_Kind (P) = Left_Brace then
+            Expect_Material_Kind (P, "for an inline material");
+            return Scenes.Add_Material (P.World, Material_Block (P));
+         elsif P.Symbols.Contains (Name) then
+            if P.Symbols.Element (Name).Kind /= Material_Symbol then
+               Fail_Here (P, "'" & Name & "' is a "
+                          & (case P.Symbols.Element (Name).Kind is
+                               when Value_Symbol    => "value",
+                               when Texture_Symbol  => "texture",
+                               when Object_Symbol   => "defined object",
+                               when Material_Symbol => "")
+                          & ", not a material");
+            end if;
+            Advance (P);
+            return P.Symbols.Element (Name).Material;
+         elsif Contains_Word (Material_Kinds, Name) then
+            Fail_Here (P, "an inline material needs braces: material "
+                       & Name & " { ... }");
+         else
+            declare
+               Hint : constant String :=
+                 Suggestion (Name, Names_Of (P, Material_Symbol));
+               Kind_Hint : constant String :=
+                 Closest (Name, Material_Kinds);
+            begin
+               Fail_Here (P, "unknown material '" & Name & "'"
+                          & (if Hint /= "" or else Kind_Hint = "" then Hint
+                             else " (an inline material is written: "
+                             & "material " & Kind_Hint & " { ... })"));
+            end;
+         end if;
+      end;
+   end Material_Use;
+
+   ------------
+   -- Lights --
+   ------------
+
+   procedure Light_Statement (P : in out Parser) is
+      use Lights;
+      Kind_At : Positive;
+   begin
+      Advance (P);
+      Kind_At := P.Pos;
+      declare
+         What   : constant String :=
+           Choice (P, "light kind", "point directional spot ambient");
+         L      : Light;
+         Seen   : Seen_Maps.Map;
+         Valid  : constant String :=
+           (if What = "point" then "position color intensity falloff"
+            elsif What = "directional" then "direction color intensity"
+            elsif What = "spot" then
+               "position target angle falloff_angle color intensity falloff"
+            else "color intensity occlusion samples distance");
+         Opened : Positive;
+         Angle_At, Falloff_At, Target_At : Natural := 0;
+      begin
+         P.Pos := Kind_At;
+         Opened := Block_Open (P, What & " light");
+         L.Kind := Light_Kind'Value (What);
+         L.Intensity := (if What = "directional" then 1.0
+                         elsif What = "ambient" then 0.1 else 10.0);
+         while Block_Continues (P, Opened, What & " light") loop
+            declare
+               Name_At : constant Positive := P.Pos;
+               Name    : constant String :=
+                 Parameter_Name (P, What & " light");
+            begin
+               if not Contains_Word (Valid, Name) then
+                  Unknown_Parameter (P, Name_At, "a " & What & " light",
+                                     Valid);
+               end if;
+               Once (P, Seen, Name, Name_At);
+               if Name = "position" then
+                  Target_At := P.Pos;
+                  L.Position := Point (P, Name);
+               elsif Name = "direction" then
+                  L.Direction := Normalize (Nonzero_Vector (P, Name));
+               elsif Name = "color" then
+                  L.Color := Plain_Color (P, Name);
+               elsif Name = "intensity" then
+                  L.Intensity := Non_Negative (P, Name);
+               elsif Name = "falloff" then
+                  L.Falloff := Falloff_Kind'Value
+                    (Choice (P, "falloff", "quadratic none"));
+               elsif Name = "target" then
+                  Target_At := P.Pos;
+                  L.Target := Point (P, Name);
+               elsif Name = "angle" then
+                  Angle_At := P.Pos;
+                  L.Angle := Positive_Number (P, Name);
+                  if L.Angle > 180.0 then
+                     Fail (P, Angle_At, "'angle' must be at most 180 "
+                           & "degrees, not " & Image (L.Angle));
+                  end if;
+               elsif Name = "falloff_angle" then
+                  Falloff_At := P.Pos;
+                  L.Falloff_Angle := Non_Negative (P, Name);
+               elsif Name = "occlusion" then
+                  L.Occlusion := Boolean_Value (P, Name);
+               elsif Name = "samples" then
+                  L.Samples := Positive
+                    (Whole_Number (P, Name, 1.0, 65_536.0));
+               else
+                  pragma Assert (Name = "distance");
+                  if Is_Word (P, "inf") then
+                     Advance (P);
+                     L.Reach := LARGE_FLOAT'Last;
+                  else
+                     L.Reach := Positive_Number (P, Name);
+                  end if;
+               end if;
+            end;
+         end loop;
+         Advance (P);
+         if What = "spot" then
+            if Falloff_At = 0 then
+               L.Falloff_Angle := LARGE_FLOAT'Min (L.Falloff_Angle, L.Angle);
+            elsif L.Falloff_Angle > L.Angle then
+               Fail (P, Falloff_At, "'falloff_angle' (" & Image
+                       (L.Falloff_Angle) & ") must not exceed 'angle' ("
+                     & Image (L.Angle) & ")");
+            end if;
+            if not (Distance (L.Position, L.Target) > 0.0) then
+               Fail (P, (if Target_At = 0 then Opened else Target_At),
+                     "the spot light's 'position' and 'target' are the "
+                     & "same point");
+            end if;
+         end if;
+         P.World.Lights.Append (L);
+      end;
+   end Light_Statement;
+
+   -----------------
+   -- Environment --
+   -----------------
+
+   procedure Environment_Statement (P : in out Parser) is
+      Env    : Scenes.Environment_Description;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+   begin
+      if P.Environment_At = P.Pos then
+         Fail_Here (P, "this environment is in a loop that makes more than "
+                    & "one pass: a scene has at most one environment");
+      elsif P.Environment_At /= 0 then
+         Fail_Here (P, "the scene has an environment already (at "
+                    & Line_Of (P, P.Environment_At, P.Pos) & ")");
+      end if;
+      P.Environment_At := P.Pos;
+      Opened := Block_Open (P, "environment");
+      Env.Present := True;
+      while Block_Continues (P, Opened, "environment") loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String := Parameter_Name (P, "environment");
+         begin
+            if not Contains_Word ("color image intensity rotate", Name) then
+               Unknown_Parameter (P, Name_At, "the environment",
+                                  "color image intensity rotate");
+            end if;
+            Once (P, Seen, Name, Name_At);
+            if (Name = "color" and then Seen.Contains ("image"))
+              or else (Name = "image" and then Seen.Contains ("color"))
+            then
+               Fail (P, Name_At, "the environment has either a 'color' or "
+                     & "an 'image', not both");
+            end if;
+            if Name = "color" then
+               Env.Color := Plain_Color (P, Name);
+            elsif Name = "image" then
+               declare
+                  File_At : constant Positive := P.Pos;
+                  Path    : constant String :=
+                    Path_Of (P, P.Pos, String_Value (P, Name));
+               begin
+                  if not File_Exists (Path) then
+                     Fail (P, File_At, "environment image '" & Path
+                           & "' not found");
+                  elsif not Images.Files.Is_Supported_Input (Path) then
+                     Fail (P, File_At, "unknown picture format of '" & Path
+                           & "' (use .hdr, .pfm, .png or .ppm)");
+                  end if;
+                  Env.Image := To_Unbounded_String (Path);
+                  Warn (P, File_At, "environment images are not rendered "
+                        & "yet: the environment is black");
+               end;
+            elsif Name = "intensity" then
+               Env.Intensity := Non_Negative (P, Name);
+            else
+               if not Is_Word (P, "y") then
+                  Fail_Here (P, "the environment turns only about the y "
+                             & "axis: write rotate y DEGREES");
+               end if;
+               Advance (P);
+               Env.Rotate_Y := Number (P, "rotate y");
+            end if;
+         end;
+      end loop;
+      Advance (P);
+      P.World.Environment := Env;
+   end Environment_Statement;
+
+end M_Dart.Scene_Files.Parsing.Looks;

@@ -1,0 +1,1206 @@
+with Ada.Exceptions;
+with Ada.Numerics.Generic_Elementary_Functions;
+with Ada.Strings.Unbounded;
+with M_Dart.Matrices;
+with M_Dart.Materials;
+with M_Dart.Mesh_Files;
+with M_Dart.Objects.Boxes;
+with M_Dart.Objects.Cones;
+with M_Dart.Objects.CSG;
+with M_Dart.Objects.Cylinders;
+with M_Dart.Objects.Disks;
+with M_Dart.Objects.Groups;
+with M_Dart.Objects.Instances;
+with M_Dart.Objects.Meshes;
+with M_Dart.Objects.Planes;
+with M_Dart.Objects.Rectangles;
+with M_Dart.Objects.Spheres;
+with M_Dart.Objects.Tori;
+with M_Dart.Objects.Triangles;
+with M_Dart.Scene_Files.Parsing.Looks;
+with M_Dart.Scene_Files.Parsing.Statements;
+
+package body M_Dart.Scene_Files.Parsing.Shapes is
+
+   use type Objects.Object_Access;
+   use type Ada.Containers.Count_Type;
+
+   function Contains_Word (List, Word : String) return Boolean is
+      Start : Natural := List'First;
+   begin
+      for I in List'First .. List'Last + 1 loop
+         if I > List'Last or else List (I) = ' ' then
+            if I > Start and then List (Start .. I - 1) = Word then
+               return True;
+            end if;
+            Start := I + 1;
+         end if;
+      end loop;
+      return False;
+   end Contains_Word;
+
+   function Is_Object_Kind (Name : String) return Boolean is
+     (Contains_Word (Object_Kinds, Name));
+
+   function Article (Word : String) return String is
+     ((if Word'Length > 0 and then Word (Word'First) in 'a' | 'e' | 'i' | 'o'
+       | 'u' and then Word /= "union" then "an " else "a ") & Word);
+
+   Common_Parameters : constant String :=
+     "material shadows " & Transform_Parameters;
+
+   --------------------
+   -- Transformations --
+   --------------------
+
+   function Transform_Parameter
+     (P : in out Parser; Name : String; Name_At : Positive;
+      Placement : in out Transformation) return Boolean
+   is
+      procedure Then_Do (T : Transformation) is
+      begin
+         Placement := Then_Apply (Placement, T);
+      end Then_Do;
+
+      function Radians (Degrees : LARGE_FLOAT) return LARGE_FLOAT
+        renames Degrees_To_Radians;
+   begin
+      if Name = "translate" then
+         Then_Do (Translation (Vector (P, Name)));
+      elsif Name = "scale" then
+         declare
+            Start : constant Positive := P.Pos;
+            V     : constant Vector3D := Vector (P, Name);
+         begin
+            if GetX (V) = 0.0 or else GetY (V) = 0.0 or else GetZ (V) = 0.0
+            then
+               Fail (P, Start, "'scale' must not have a zero component "
+                     & "(got " & Image (Value'(3, GetX (V), GetY (V),
+                                                GetZ (V))) & ")");
+            end if;
+            Then_Do (Scaling (V));
+         end;
+      elsif Name = "rotate" then
+         if Is_Word (P, "x") or else Is_Word (P, "y") or else Is_Word (P, "z")
+         then
+            declare
+               Axis_Name : constant String := Current_Text (P);
+               Angle     : LARGE_FLOAT;
+            begin
+               Advance (P);
+               Angle := Radians (Number (P, "rotate " & Axis_Name));
+               Then_Do (if Axis_Name = "x" then Rotation_X (Angle)
+                        elsif Axis_Name = "y" then Rotation_Y (Angle)
+                        else Rotation_Z (Angle));
+            end;
+         elsif Is_Word (P, "axis") then
+            Advance (P);
+            declare
+               Axis  : constant Vector3D :=
+                 Nonzero_Vector (P, "rotate axis", As_Term => True);
+               Angle : constant LARGE_FLOAT :=
+                 Radians (Number (P, "rotate axis"));
+            begin
+               Then_Do (Rotation (Axis, Angle));
+            end;
+         else
+            if not Starts_Value (P) then
+               Fail_Here (P, "expected x, y, z, axis or (ax, ay, az) after "
+                          & "'rotate', got " & Describe (P, P.Pos));
+            end if;
+            declare
+               Start : constant Positive := P.Pos;
+               V     : constant Value := Expression (P);
+            begin
+               if V.Size /= 3 then
+                  Fail (P, Start, "expected x, y, z, axis or a vector of "
+                        & "three angles after 'rotate', got " & Image (V));
+               end if;
+               Then_Do (Rotation_X (Radians (V.X)));
+               Then_Do (Rotation_Y (Radians (V.Y)));
+               Then_Do (Rotation_Z (Radians (V.Z)));
+            end;
+         end if;
+      elsif Name = "skew" then
+         declare
+            Axes : constant String :=
+              Choice (P, "skew", "xy xz yx yz zx zy");
+            N    : constant LARGE_FLOAT := Number (P, "skew " & Axes);
+         begin
+            Then_Do (if Axes = "xy" then Skewing (XY => N)
+                     elsif Axes = "xz" then Skewing (XZ => N)
+                     elsif Axes = "yx" then Skewing (YX => N)
+                     elsif Axes = "yz" then Skewing (YZ => N)
+                     elsif Axes = "zx" then Skewing (ZX => N)
+                     else Skewing (ZY => N));
+         end;
+      elsif Name = "matrix" then
+         declare
+            Start : constant Positive := P.Pos;
+            M     : Matrices.Matrix4 := Matrices.Zero;
+            Count : Natural := 0;
+
+            procedure Element (P : in out Parser; Number_Of : Positive) is
+               X : constant LARGE_FLOAT := Number (P, "matrix");
+            begin
+               if Number_Of <= 16 then
+                  M ((Number_Of - 1) / 4 + 1, (Number_Of - 1) mod 4 + 1) :=
+                    X;
+               end if;
+               Count := Number_Of;
+            end Element;
+
+            procedure Elements is new List (Element);
+         begin
+            Elements (P, "matrix");
+            if Count /= 16 then
+               Fail (P, Start, "'matrix' needs 16 numbers (4 rows of 4), "
+                     & "not" & Integer'Image (Count));
+            end if;
+            Then_Do (From_Matrix (M));
+         exception
+            when Matrices.Singular_Matrix =>
+               Fail (P, Start, "singular matrix: it has no inverse");
+         end;
+      else
+         return False;
+      end if;
+      pragma Unreferenced (Name_At);
+      return True;
+   end Transform_Parameter;
+
+   ------------------------
+   -- Common parameters  --
+   ------------------------
+
+   type Common is record
+      Placement : Transformation := Identity;
+      Material  : Material_Id := No_Material;
+      Shadows   : Boolean := True;
+   end record;
+   --  What every object accepts.
+
+   function Common_Parameter
+     (P : in out Parser; C : in out Common; Seen : in out Seen_Maps.Map;
+      Name : String; Name_At : Positive) return Boolean is
+   begin
+      if Name = "material" then
+         Once (P, Seen, Name, Name_At);
+         C.Material := Looks.Material_Use (P);
+         return True;
+      elsif Name = "shadows" then
+         Once (P, Seen, Name, Name_At);
+         C.Shadows := Boolean_Value (P, Name);
+         return True;
+      else
+         return Transform_Parameter (P, Name, Name_At, C.Placement);
+      end if;
+   end Common_Parameter;
+
+   function Place
+     (Shape : Objects.Object_Access; Placement : Transformation;
+      C : Common; Always : Boolean := False) return Objects.Object_Access
+   is
+      Obj : constant Objects.Object_Access :=
+        (if Always or else not Is_Identity (Placement)
+         then Objects.Instances.Create (Shape, Placement) else Shape);
+   begin
+      Obj.Material := C.Material;
+      Obj.Casts_Shadows := C.Shadows;
+      return Obj;
+   end Place;
+
+   --  The skeleton every object's block follows: the kind, '{', then
+   --  parameters until '}'.  Own (Name, Name_At) reads one of the kind's
+   --  own parameters and returns False for a name that is not one.
+
+   generic
+      What  : String;
+      Valid : String;
+      --  The kind's own parameters, separated by spaces.
+      with function Own
+        (P : in out Parser; Name : String; Name_At : Positive)
+         return Boolean;
+   procedure Read_Block
+     (P : in out Parser; C : in out Common; Seen : in out Seen_Maps.Map;
+      Opened : out Positive);
+
+   procedure Read_Block
+     (P : in out Parser; C : in out Common; Seen : in out Seen_Maps.Map;
+      Opened : out Positive) is
+   begin
+      Opened := Block_Open (P, What);
+      while Block_Continues (P, Opened, What) loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String := Parameter_Name (P, What);
+         begin
+            if Contains_Word (Valid, Name) then
+               Once (P, Seen, Name, Name_At);
+               if not Own (P, Name, Name_At) then
+                  raise Program_Error;
+               end if;
+            elsif not Common_Parameter (P, C, Seen, Name, Name_At) then
+               if Is_Object_Kind (Name) then
+                  Fail (P, Name_At, Article (What) & " cannot contain "
+                        & "objects: use a group or a union");
+               end if;
+               Unknown_Parameter (P, Name_At, Article (What),
+                                  Valid & " " & Common_Parameters);
+            end if;
+         end;
+      end loop;
+      Advance (P);
+   end Read_Block;
+
+   -------------
+   -- Shapes  --
+   -------------
+
+   function Sphere (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Center : Point3D := Origin;
+      Radius : LARGE_FLOAT := 1.0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "center" then
+            Center := Point (P, Name);
+         else
+            Radius := Positive_Number (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("sphere", "center radius", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      return Place (Objects.Spheres.Create,
+                    Then_Apply (Translation (To_Vector (Center))
+                                * Scaling (Radius), C.Placement),
+                    C, Always => True);
+   end Sphere;
+
+   function Box (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Min    : Point3D := ConstructPoint3D (-1.0, -1.0, -1.0);
+      Max    : Point3D := ConstructPoint3D (1.0, 1.0, 1.0);
+      Value_At : Natural := 0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         Value_At := P.Pos;
+         if Name = "min" then
+            Min := Point (P, Name);
+         else
+            Max := Point (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("box", "min max", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if not (GetX (Min) < GetX (Max) and then GetY (Min) < GetY (Max)
+              and then GetZ (Min) < GetZ (Max))
+      then
+         Fail (P, (if Value_At = 0 then Opened else Value_At),
+               "the box's 'min' " & Image (Value'(3, GetX (Min), GetY (Min),
+                                                  GetZ (Min)))
+               & " must be below its 'max' "
+               & Image (Value'(3, GetX (Max), GetY (Max), GetZ (Max)))
+               & " in every coordinate");
+      end if;
+      return Place (Objects.Boxes.Create (Min, Max), C.Placement, C);
+   end Box;
+
+   function Point_Image (Q : Point3D) return String is
+     (Image (Value'(3, GetX (Q), GetY (Q), GetZ (Q))));
+
+   function Cylinder (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Base   : Point3D := Origin;
+      Top    : Point3D := ConstructPoint3D (0.0, 1.0, 0.0);
+      Radius : LARGE_FLOAT := 1.0;
+      Open   : Boolean := False;
+      End_At : Natural := 0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "base" then
+            End_At := P.Pos;
+            Base := Point (P, Name);
+         elsif Name = "top" then
+            End_At := P.Pos;
+            Top := Point (P, Name);
+         elsif Name = "radius" then
+            Radius := Positive_Number (P, Name);
+         else
+            Open := Boolean_Value (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("cylinder", "base top radius open",
+                                        Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if not (Distance (Base, Top) > 0.0) then
+         Fail (P, (if End_At = 0 then Opened else End_At),
+               "the cylinder's 'base' and 'top' are the same point "
+               & Point_Image (Base));
+      end if;
+      return Place (Objects.Cylinders.Create (Base, Top, Radius, Open),
+                    C.Placement, C);
+   end Cylinder;
+
+   function Cone (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Base   : Point3D := Origin;
+      Top    : Point3D := ConstructPoint3D (0.0, 1.0, 0.0);
+      Base_Radius : LARGE_FLOAT := 1.0;
+      Top_Radius  : LARGE_FLOAT := 0.0;
+      Open   : Boolean := False;
+      End_At : Natural := 0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "base" then
+            End_At := P.Pos;
+            Base := Point (P, Name);
+         elsif Name = "top" then
+            End_At := P.Pos;
+            Top := Point (P, Name);
+         elsif Name = "base_radius" then
+            Base_Radius := Positive_Number (P, Name);
+         elsif Name = "top_radius" then
+            Top_Radius := Non_Negative (P, Name);
+         else
+            Open := Boolean_Value (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block
+        ("cone", "base base_radius top top_radius open", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if not (Distance (Base, Top) > 0.0) then
+         Fail (P, (if End_At = 0 then Opened else End_At),
+               "the cone's 'base' and 'top' are the same point "
+               & Point_Image (Base));
+      end if;
+      return Place (Objects.Cones.Create (Base, Base_Radius, Top, Top_Radius,
+                                          Open),
+                    C.Placement, C);
+   end Cone;
+
+   function Torus (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Major  : LARGE_FLOAT := 1.0;
+      Minor  : LARGE_FLOAT := 0.25;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "major" then
+            Major := Positive_Number (P, Name);
+         else
+            Minor := Positive_Number (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("torus", "major minor", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      return Place (Objects.Tori.Create (Major, Minor), C.Placement, C);
+   end Torus;
+
+   function Plane (P : in out Parser) return Objects.Object_Access is
+      C        : Common;
+      Seen     : Seen_Maps.Map;
+      Opened   : Positive;
+      Normal   : Vector3D := ConstructVector3D (0.0, 1.0, 0.0);
+      Offset   : LARGE_FLOAT := 0.0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "normal" then
+            Normal := Nonzero_Vector (P, Name);
+         else
+            Offset := Number (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("plane", "normal distance", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      return Place (Objects.Planes.Create (Normal, Offset), C.Placement, C);
+   end Plane;
+
+   function Disk (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Center : Point3D := Origin;
+      Normal : Vector3D := ConstructVector3D (0.0, 1.0, 0.0);
+      Radius : LARGE_FLOAT := 1.0;
+      Hole   : LARGE_FLOAT := 0.0;
+      Hole_At : Natural := 0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "center" then
+            Center := Point (P, Name);
+         elsif Name = "normal" then
+            Normal := Nonzero_Vector (P, Name);
+         elsif Name = "radius" then
+            Hole_At := (if Hole_At = 0 then P.Pos else Hole_At);
+            Radius := Positive_Number (P, Name);
+         else
+            Hole_At := P.Pos;
+            Hole := Non_Negative (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("disk", "center normal radius hole",
+                                        Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if Hole >= Radius then
+         Fail (P, (if Hole_At = 0 then Opened else Hole_At),
+               "the disk's 'hole' (" & Image (Hole) & ") must be smaller "
+               & "than its 'radius' (" & Image (Radius) & ")");
+      end if;
+      return Place (Objects.Disks.Create (Center, Normal, Radius, Hole),
+                    C.Placement, C);
+   end Disk;
+
+   function Rectangle (P : in out Parser) return Objects.Object_Access is
+      C      : Common;
+      Seen   : Seen_Maps.Map;
+      Opened : Positive;
+      Corner : Point3D := ConstructPoint3D (-1.0, 0.0, -1.0);
+      Edge1  : Vector3D := ConstructVector3D (0.0, 0.0, 2.0);
+      Edge2  : Vector3D := ConstructVector3D (2.0, 0.0, 0.0);
+      Edge_At : Natural := 0;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "corner" then
+            Corner := Point (P, Name);
+         elsif Name = "edge1" then
+            Edge_At := P.Pos;
+            Edge1 := Vector (P, Name);
+         else
+            Edge_At := P.Pos;
+            Edge2 := Vector (P, Name);
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("rectangle", "corner edge1 edge2",
+                                        Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if not (Length_Squared (Edge1 ** Edge2) > 0.0) then
+         Fail (P, (if Edge_At = 0 then Opened else Edge_At),
+               "the rectangle's 'edge1' and 'edge2' are parallel (or zero):"
+               & " it has no area");
+      end if;
+      return Place (Objects.Rectangles.Create (Corner, Edge1, Edge2),
+                    C.Placement, C);
+   end Rectangle;
+
+   function Triangle (P : in out Parser) return Objects.Object_Access is
+      C        : Common;
+      Seen     : Seen_Maps.Map;
+      Opened   : Positive;
+      Vertices : array (1 .. 3) of Point3D := [others => Origin];
+      Count    : Natural := 0;
+      List_At  : Natural := 0;
+
+      procedure Vertex (P : in out Parser; Number_Of : Positive) is
+         V : constant Point3D := Point (P, "vertices");
+      begin
+         if Number_Of <= 3 then
+            Vertices (Number_Of) := V;
+         end if;
+         Count := Number_Of;
+      end Vertex;
+
+      procedure Read_Vertices is new List (Vertex);
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name);
+      begin
+         List_At := Name_At;
+         Count := 0;
+         Read_Vertices (P, "vertices");
+         if Count /= 3 then
+            Fail (P, Name_At, "a triangle has three 'vertices', not"
+                  & Integer'Image (Count));
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("triangle", "vertices", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if List_At = 0 then
+         Fail (P, Opened, "the triangle needs its 'vertices [p1, p2, p3]'");
+      end if;
+      if not (Length_Squared ((Vertices (2) - Vertices (1))
+                              ** (Vertices (3) - Vertices (1))) > 0.0)
+      then
+         Fail (P, List_At, "the triangle is degenerate: its vertices are "
+               & "on one line");
+      end if;
+      return Place (Objects.Triangles.Create (Vertices (1), Vertices (2),
+                                              Vertices (3)),
+                    C.Placement, C);
+   end Triangle;
+
+   ------------
+   -- Meshes --
+   ------------
+
+   type Triple is array (1 .. 3) of LARGE_FLOAT;
+
+   function Mesh (P : in out Parser) return Objects.Object_Access is
+      use Objects.Meshes;
+      C        : Common;
+      Seen     : Seen_Maps.Map;
+      Opened   : Positive;
+      Data     : Mesh_Data;
+      File_At  : Natural := 0;
+      --  The token of the file name.
+      Path     : Ada.Strings.Unbounded.Unbounded_String;
+      Inline_At : Natural := 0;
+      --  The first of points, faces, normals, uvs.
+      Smooth    : Boolean := False;
+      Smooth_Given : Boolean := False;
+      Face_At   : Object_Lists.Vector;
+      --  The token of each face (Object unused).
+      Points_Count, Normals_Count, UVs_Count : Natural := 0;
+      Normals_At, UVs_At : Natural := 0;
+
+      procedure Store (V : in out Float_Vectors.Vector; X : LARGE_FLOAT;
+                       At_Token : Positive) is
+      begin
+         if abs X > LARGE_FLOAT (SMALL_FLOAT'Last) then
+            Fail (P, At_Token, "the coordinate " & Image (X) & " is too "
+                  & "large for a mesh");
+         end if;
+         V.Append (SMALL_FLOAT (X));
+      end Store;
+
+      procedure Point_Item (P : in out Parser; Number_Of : Positive) is
+         Start : constant Positive := P.Pos;
+         V     : constant Vector3D := Vector (P, "points");
+      begin
+         Store (Data.Positions, GetX (V), Start);
+         Store (Data.Positions, GetY (V), Start);
+         Store (Data.Positions, GetZ (V), Start);
+         Points_Count := Number_Of;
+      end Point_Item;
+
+      procedure Normal_Item (P : in out Parser; Number_Of : Positive) is
+         Start : constant Positive := P.Pos;
+         V     : constant Vector3D := Nonzero_Vector (P, "normals");
+      begin
+         Store (Data.Normals, GetX (V), Start);
+         Store (Data.Normals, GetY (V), Start);
+         Store (Data.Normals, GetZ (V), Start);
+         Normals_Count := Number_Of;
+      end Normal_Item;
+
+      procedure UV_Item (P : in out Parser; Number_Of : Positive) is
+         Start : constant Positive := P.Pos;
+         V     : constant Value := Pair (P, "uvs");
+      begin
+         Store (Data.UVs, V.X, Start);
+         Store (Data.UVs, V.Y, Start);
+         UVs_Count := Number_Of;
+      end UV_Item;
+
+      procedure Face_Item (P : in out Parser; Number_Of : Positive) is
+         pragma Unreferenced (Number_Of);
+         Start : constant Positive := P.Pos;
+         V     : constant Value := Expression (P);
+      begin
+         if V.Size /= 3 then
+            Fail (P, Start, "a face is (i, j, k): three vertex numbers, "
+                  & "counted from 0; got " & Image (V));
+         end if;
+         for X of Triple'(V.X, V.Y, V.Z) loop
+            if X /= LARGE_FLOAT'Floor (X) or else X < 0.0
+              or else X > 2.0E9
+            then
+               Fail (P, Start, "a face's vertex numbers are whole numbers "
+                     & "counted from 0; got " & Image (V));
+            end if;
+            Data.Triangles.Append (Natural (X));
+         end loop;
+         Face_At.Append (Placed_Object'(null, Start));
+      end Face_Item;
+
+      function Coordinate (I : Natural) return LARGE_FLOAT is
+        (LARGE_FLOAT (Data.Positions.Element (I)));
+
+      procedure Read_Points is new List (Point_Item);
+      procedure Read_Normals is new List (Normal_Item);
+      procedure Read_UVs is new List (UV_Item);
+      procedure Read_Faces is new List (Face_Item);
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+      begin
+         if Name = "file" then
+            File_At := P.Pos;
+            Path := Ada.Strings.Unbounded.To_Unbounded_String
+              (Path_Of (P, P.Pos, String_Value (P, Name)));
+         elsif Name = "smooth" then
+            Smooth := Boolean_Value (P, Name);
+            Smooth_Given := True;
+         else
+            if Inline_At = 0 then
+               Inline_At := Name_At;
+            end if;
+            if Name = "points" then
+               Read_Points (P, Name);
+            elsif Name = "faces" then
+               Read_Faces (P, Name);
+            elsif Name = "normals" then
+               Normals_At := Name_At;
+               Read_Normals (P, Name);
+            else
+               UVs_At := Name_At;
+               Read_UVs (P, Name);
+            end if;
+         end if;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block
+        ("mesh", "file points faces normals uvs smooth", Own);
+
+      Slots : Material_Id_Array (1 .. 0);
+      Obj   : Objects.Object_Access;
+   begin
+      Read (P, C, Seen, Opened);
+      if File_At /= 0 and then Inline_At /= 0 then
+         Fail (P, Inline_At, "a mesh takes either a 'file' or inline "
+               & "'points' and 'faces', not both");
+      elsif File_At = 0 and then Inline_At = 0 then
+         Fail (P, Opened, "the mesh needs a 'file' or inline 'points' and "
+               & "'faces'");
+      end if;
+      if File_At /= 0 then
+         declare
+            Name      : constant String :=
+              Ada.Strings.Unbounded.To_String (Path);
+            Materials : Mesh_Files.Material_Vectors.Vector;
+            Stats     : Mesh_Files.Load_Statistics;
+         begin
+            if not File_Exists (Name) then
+               Fail (P, File_At, "mesh file '" & Name & "' not found");
+            end if;
+            Mesh_Files.Load (Name, Data, Materials, Stats);
+            if not Seen.Contains ("material") and then not Materials.Is_Empty
+            then
+               declare
+                  Ids : Material_Id_Array (1 .. Natural (Materials.Length));
+               begin
+                  for K in Ids'Range loop
+                     declare
+                        MM : constant Mesh_Files.Mesh_Material :=
+                          Materials (K);
+                        M  : M_Dart.Materials.Material;
+                     begin
+                        if Colors.Max_Component (MM.Emission) > 0.0 then
+                           M := M_Dart.Materials.Defaults
+                             (M_Dart.Materials.Emissive);
+                           M.Color := MM.Emission;
+                        elsif Colors.Max_Component (MM.Specular) > 0.0 then
+                           M := M_Dart.Materials.Defaults
+                             (M_Dart.Materials.Phong);
+                           M.Color := MM.Diffuse;
+                           M.Specular := 1.0;
+                           M.Specular_Color := MM.Specular;
+                           if MM.Shininess > 0.0 then
+                              M.Exponent := MM.Shininess;
+                           end if;
+                        else
+                           M := M_Dart.Materials.Defaults
+                             (M_Dart.Materials.Matte);
+                           M.Color := MM.Diffuse;
+                        end if;
+                        if Ada.Strings.Unbounded.Length (MM.Diffuse_Map) > 0
+                        then
+                           Warn (P, File_At, "textures are not rendered yet:"
+                                 & " the mesh's texture maps (map_Kd) are "
+                                 & "drawn in their material's color");
+                        end if;
+                        Ids (K) := Scenes.Add_Material (P.World, M);
+                     end;
+                  end loop;
+                  return Place (Objects.Meshes.Create
+                                  (Data, (if Smooth_Given then Smooth
+                                          else not Data.Normals.Is_Empty),
+                                   Ids),
+                                C.Placement, C);
+               end;
+            end if;
+         exception
+            when E : Mesh_Files.Mesh_Error =>
+               Fail (P, File_At, Ada.Exceptions.Exception_Message (E));
+         end;
+      else
+         if Face_At.Is_Empty then
+            Fail (P, Opened, "the mesh needs 'faces' as well as 'points'");
+         end if;
+         if Normals_At /= 0 and then Normals_Count /= Points_Count then
+            Fail (P, Normals_At, "'normals' has" & Integer'Image
+                    (Normals_Count) & " entries but 'points' has"
+                  & Integer'Image (Points_Count) & ": give one normal per "
+                  & "point");
+         end if;
+         if UVs_At /= 0 and then UVs_Count /= Points_Count then
+            Fail (P, UVs_At, "'uvs' has" & Integer'Image (UVs_Count)
+                  & " entries but 'points' has" & Integer'Image (Points_Count)
+                  & ": give one (u, v) per point");
+         end if;
+         declare
+            Has_Area : Boolean := False;
+         begin
+            for F in 1 .. Natural (Face_At.Length) loop
+               declare
+                  Q : array (1 .. 3) of Point3D;
+               begin
+                  for K in 1 .. 3 loop
+                     declare
+                        Index : constant Natural :=
+                          Data.Triangles (3 * (F - 1) + K - 1);
+                     begin
+                        if Index >= Points_Count then
+                           Fail (P, Face_At (F).At_Token, "the vertex number"
+                                 & Integer'Image (Index) & " is out of range:"
+                                 & " the mesh has" & Integer'Image
+                                   (Points_Count) & " points (numbered from"
+                                 & " 0)");
+                        end if;
+                        Q (K) := ConstructPoint3D
+                          (Coordinate (3 * Index), Coordinate (3 * Index + 1),
+                           Coordinate (3 * Index + 2));
+                     end;
+                  end loop;
+                  if Length_Squared ((Q (2) - Q (1)) ** (Q (3) - Q (1)))
+                    > 0.0
+                  then
+                     Has_Area := True;
+                  end if;
+               end;
+            end loop;
+            if not Has_Area then
+               Fail (P, Opened, "every triangle of the mesh is degenerate "
+                     & "(no area)");
+            end if;
+         end;
+      end if;
+      Obj := Objects.Meshes.Create
+        (Data, (if Smooth_Given then Smooth else not Data.Normals.Is_Empty),
+         Slots);
+      return Place (Obj, C.Placement, C);
+   end Mesh;
+
+   -----------------------------
+   -- CSG, groups, instances  --
+   -----------------------------
+
+   function Container (P : in out Parser) return Objects.Object_Access is
+      What     : constant String := Current_Text (P);
+      C        : Common;
+      Seen     : Seen_Maps.Map;
+      Children : Object_Lists.Vector;
+      Opened   : constant Positive := Block_Open (P, What);
+      Names    : constant Natural := Mark (P);
+   begin
+      while Block_Continues (P, Opened, What) loop
+         if Kind (P) /= Identifier then
+            Fail_Here (P, "expected an object or a parameter of the " & What
+                       & " or '}', got " & Describe (P, P.Pos));
+         end if;
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String := Current_Text (P);
+         begin
+            if Is_Object_Kind (Name) then
+               Children.Append (Placed_Object'(Object (P), Name_At));
+            elsif Name = "let" then
+               Statements.Let_Statement (P);
+            elsif Name = "for" then
+               Statements.For_Statement (P, Statements.Inside_Object,
+                                         Children);
+            else
+               Advance (P);
+               if not Common_Parameter (P, C, Seen, Name, Name_At) then
+                  Fail (P, Name_At, "unknown object or parameter '" & Name
+                        & "' in " & Article (What)
+                        & Suggestion (Name, Object_Kinds & " let for "
+                                      & Common_Parameters));
+               end if;
+            end if;
+         end;
+      end loop;
+      Advance (P);
+      Release (P, Names);
+      if What = "group" then
+         declare
+            G : constant Objects.Groups.Group_Access :=
+              Objects.Groups.Create;
+         begin
+            for Child of Children loop
+               G.Add (Child.Object);
+            end loop;
+            return Place (Objects.Object_Access (G), C.Placement, C);
+         end;
+      end if;
+      if Children.Length < 2 then
+         Fail (P, Opened, Article (What) & " needs at least two objects, not"
+               & Integer'Image (Natural (Children.Length)));
+      end if;
+      for Child of Children loop
+         if not Child.Object.Is_Closed then
+            declare
+               K : constant String := Child.Object.Kind_Name;
+            begin
+               Fail (P, Child.At_Token, "the operands of " & Article (What)
+                     & " must be closed solids, and this " & K & " is not"
+                     & (if K in "disk" | "rectangle" | "triangle"
+                        then " (it has no inside)"
+                        elsif K in "cylinder" | "cone"
+                        then " (it is open: it has no caps)"
+                        elsif K = "mesh"
+                        then " (not every edge joins two triangles)"
+                        elsif K = "group"
+                        then " (use a union to combine solids)"
+                        else ""));
+            end;
+         end if;
+      end loop;
+      declare
+         Operands : Objects.CSG.Object_Array (1 .. Natural (Children.Length));
+      begin
+         for I in Operands'Range loop
+            Operands (I) := Children (I).Object;
+         end loop;
+         return Place
+           (Objects.CSG.Create
+              ((if What = "union" then Objects.CSG.Union
+                elsif What = "merge" then Objects.CSG.Merge
+                elsif What = "intersection" then Objects.CSG.Intersection
+                else Objects.CSG.Difference),
+               Operands),
+            C.Placement, C);
+      end;
+   end Container;
+
+   function Instance (P : in out Parser) return Objects.Object_Access is
+      C        : Common;
+      Seen     : Seen_Maps.Map;
+      Opened   : Positive;
+      Geometry : Objects.Object_Access;
+
+      function Own (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+         pragma Unreferenced (Name, Name_At);
+         Ref_At : constant Positive := P.Pos;
+      begin
+         if Kind (P) /= Identifier then
+            Fail_Here (P, "expected the name of a defined object after "
+                       & "'of', got " & Describe (P, P.Pos));
+         end if;
+         declare
+            Ref : constant String := Current_Text (P);
+         begin
+            if not P.Symbols.Contains (Ref) then
+               Fail (P, Ref_At, "unknown object '" & Ref & "'"
+                     & Suggestion (Ref, Names_Of (P, Object_Symbol)));
+            elsif P.Symbols.Element (Ref).Kind /= Object_Symbol then
+               Fail (P, Ref_At, "'" & Ref & "' is a "
+                     & (case P.Symbols.Element (Ref).Kind is
+                          when Value_Symbol    => "value",
+                          when Material_Symbol => "material",
+                          when Texture_Symbol  => "texture",
+                          when Object_Symbol   => "")
+                     & ", not a defined object");
+            end if;
+            Geometry := P.Symbols.Element (Ref).Object;
+            Advance (P);
+         end;
+         return True;
+      end Own;
+
+      procedure Read is new Read_Block ("instance", "of", Own);
+   begin
+      Read (P, C, Seen, Opened);
+      if Geometry = null then
+         Fail (P, Opened, "the instance needs 'of NAME', the name of a "
+               & "defined object");
+      end if;
+      return Place (Geometry, C.Placement, C, Always => True);
+   end Instance;
+
+   -----------
+   -- Blobs --
+   -----------
+
+   --  Until blobs are rendered, each component stands alone: a ball is the
+   --  sphere, a capsule the capsule, where its own field reaches the
+   --  threshold, S (1 - d²/R²)² = T, that is d = R sqrt (1 - sqrt (T/S)).
+
+   function Blob (P : in out Parser) return Objects.Object_Access is
+      package Elementary is
+        new Ada.Numerics.Generic_Elementary_Functions (LARGE_FLOAT);
+      C         : Common;
+      Seen      : Seen_Maps.Map;
+      Opened    : constant Positive := Block_Open (P, "blob");
+      Threshold : LARGE_FLOAT := 0.5;
+      Threshold_At : Natural := 0;
+
+      type Component is record
+         Base, Top : Point3D := Origin;
+         Is_Ball   : Boolean := True;
+         Radius    : LARGE_FLOAT := 1.0;
+         Strength  : LARGE_FLOAT := 1.0;
+         At_Token  : Positive := 1;
+      end record;
+      package Component_Vectors is
+        new Ada.Containers.Vectors (Positive, Component);
+      Parts : Component_Vectors.Vector;
+      Pieces : Object_Lists.Vector;
+
+      procedure Read_Component (Ball : Boolean) is
+         What      : constant String := (if Ball then "ball" else "capsule");
+         Part      : Component;
+         Part_Seen : Seen_Maps.Map;
+         Inner     : constant Positive := Block_Open (P, What);
+         Valid     : constant String :=
+           (if Ball then "center radius strength"
+            else "base top radius strength");
+      begin
+         Part.Is_Ball := Ball;
+         Part.At_Token := Inner;
+         Part.Top := (if Ball then Origin
+                      else ConstructPoint3D (0.0, 1.0, 0.0));
+         while Block_Continues (P, Inner, What) loop
+            declare
+               Name_At : constant Positive := P.Pos;
+               Name    : constant String := Parameter_Name (P, What);
+            begin
+               if not Contains_Word (Valid, Name) then
+                  Unknown_Parameter (P, Name_At, "a blob's " & What, Valid);
+               end if;
+               Once (P, Part_Seen, Name, Name_At);
+               if Name = "center" or else Name = "base" then
+                  Part.Base := Point (P, Name);
+               elsif Name = "top" then
+                  Part.Top := Point (P, Name);
+               elsif Name = "radius" then
+                  Part.Radius := Positive_Number (P, Name);
+               else
+                  declare
+                     Start : constant Positive := P.Pos;
+                  begin
+                     Part.Strength := Number (P, Name);
+                     if Part.Strength = 0.0 then
+                        Fail (P, Start, "a blob component's 'strength' must "
+                              & "not be 0");
+                     end if;
+                  end;
+               end if;
+            end;
+         end loop;
+         Advance (P);
+         if Ball then
+            Part.Top := Part.Base;
+         elsif not (Distance (Part.Base, Part.Top) > 0.0) then
+            Fail (P, Inner, "the capsule's 'base' and 'top' are the same "
+                  & "point");
+         end if;
+         Parts.Append (Part);
+      end Read_Component;
+
+   begin
+      while Block_Continues (P, Opened, "blob") loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String := Parameter_Name (P, "blob");
+         begin
+            if Name = "ball" or else Name = "capsule" then
+               P.Pos := Name_At;
+               Read_Component (Name = "ball");
+            elsif Name = "threshold" then
+               Once (P, Seen, Name, Name_At);
+               Threshold_At := P.Pos;
+               Threshold := Positive_Number (P, Name);
+            elsif not Common_Parameter (P, C, Seen, Name, Name_At) then
+               Unknown_Parameter (P, Name_At, "a blob",
+                                  "threshold ball capsule "
+                                  & Common_Parameters);
+            end if;
+         end;
+      end loop;
+      Advance (P);
+      if Parts.Is_Empty then
+         Fail (P, Opened, "the blob needs at least one ball or capsule");
+      end if;
+      for Part of Parts loop
+         if Part.Strength > Threshold then
+            declare
+               D : constant LARGE_FLOAT :=
+                 Part.Radius * Elementary.Sqrt
+                   (1.0 - Elementary.Sqrt (Threshold / Part.Strength));
+               Ends : constant Objects.Object_Access :=
+                 Objects.Instances.Create
+                   (Objects.Spheres.Create,
+                    Translation (To_Vector (Part.Base)) * Scaling (D));
+            begin
+               if Part.Is_Ball then
+                  Pieces.Append (Placed_Object'(Ends, Part.At_Token));
+               else
+                  Pieces.Append (Placed_Object'(Ends, Part.At_Token));
+                  Pieces.Append (Placed_Object'
+                    (Objects.Instances.Create
+                       (Objects.Spheres.Create,
+                        Translation (To_Vector (Part.Top)) * Scaling (D)),
+                     Part.At_Token));
+                  Pieces.Append (Placed_Object'
+                    (Objects.Cylinders.Create (Part.Base, Part.Top, D,
+                                               Open => False),
+                     Part.At_Token));
+               end if;
+            end;
+         end if;
+      end loop;
+      if Pieces.Is_Empty then
+         Fail (P, (if Threshold_At = 0 then Opened else Threshold_At),
+               "no component of the blob is strong enough to reach its "
+               & "threshold (" & Image (Threshold) & ")");
+      end if;
+      Warn (P, Opened, "blobs are not rendered yet: each component is "
+            & "drawn alone, as the sphere or capsule where its own field "
+            & "reaches the threshold");
+      if Pieces.Length = 1 then
+         return Place (Pieces (1).Object, C.Placement, C);
+      end if;
+      declare
+         Operands : Objects.CSG.Object_Array (1 .. Natural (Pieces.Length));
+      begin
+         for I in Operands'Range loop
+            Operands (I) := Pieces (I).Object;
+         end loop;
+         return Place (Objects.CSG.Create (Objects.CSG.Merge, Operands),
+                       C.Placement, C);
+      end;
+   end Blob;
+
+   ------------
+   -- Object --
+   ------------
+
+   function Object (P : in out Parser) return Objects.Object_Access is
+      Name   : constant String := Current_Text (P);
+      Result : Objects.Object_Access;
+   begin
+      Enter (P);
+      if Name = "sphere" then
+         Result := Sphere (P);
+      elsif Name = "box" then
+         Result := Box (P);
+      elsif Name = "cylinder" then
+         Result := Cylinder (P);
+      elsif Name = "cone" then
+         Result := Cone (P);
+      elsif Name = "torus" then
+         Result := Torus (P);
+      elsif Name = "plane" then
+         Result := Plane (P);
+      elsif Name = "disk" then
+         Result := Disk (P);
+      elsif Name = "rectangle" then
+         Result := Rectangle (P);
+      elsif Name = "triangle" then
+         Result := Triangle (P);
+      elsif Name = "mesh" then
+         Result := Mesh (P);
+      elsif Name = "instance" then
+         Result := Instance (P);
+      elsif Name in "union" | "merge" | "intersection" | "difference"
+        | "group"
+      then
+         Result := Container (P);
+      elsif Name = "blob" then
+         Result := Blob (P);
+      else
+         Fail_Here (P, "unknown object kind '" & Name & "'"
+                    & Suggestion (Name, Object_Kinds));
+      end if;
+      Leave (P);
+      return Result;
+   end Object;
+
+   procedure Define_Statement (P : in out Parser) is
+      Name_At : Positive;
+   begin
+      Advance (P);
+      Name_At := P.Pos;
+      Check_New_Name (P, Name_At);
+      Advance (P);
+      if Kind (P) /= Identifier or else not Is_Object_Kind (Current_Text (P))
+      then
+         Fail_Here (P, "expected an object after 'define "
+                    & Text (P, Name_At) & "', got " & Describe (P, P.Pos)
+                    & (if Kind (P) = Identifier
+                       then Suggestion (Current_Text (P), Object_Kinds)
+                       else ""));
+      end if;
+      declare
+         Obj : constant Objects.Object_Access := Object (P);
+      begin
+         Define (P, Name_At, (Kind => Object_Symbol, Object => Obj,
+                              others => <>));
+      end;
+   end Define_Statement;
+
+end M_Dart.Scene_Files.Parsing.Shapes;

@@ -1,0 +1,62 @@
+with Ada.Directories;
+with Ada.Exceptions;
+with Ada.Strings.Unbounded;
+with M_Dart.Scene_Files.Lexer;
+with M_Dart.Scene_Files.Parsing;
+with M_Dart.Scene_Files.Parsing.Statements;
+
+package body M_Dart.Scene_Files is
+
+   procedure Parse
+     (Text, Name, Folder, Full_Name : String; Into : out Scenes.World)
+   is
+      P : Parsing.Parser;
+   begin
+      begin
+         Lexer.Tokenize (P.Stream, Text, Name, Folder, Full_Name);
+         Parsing.Statements.Scene (P);
+      exception
+         when Scene_Error =>
+            raise;
+         when E : others =>
+            --  A failure below the parser (a contract of a constructor, a
+            --  numeric overflow, the stack) is reported where it happened.
+            declare
+               Where : constant String :=
+                 (if P.Stream.Tokens.Is_Empty or else P.Stream.Files.Is_Empty
+                  then Name & ":1:1"
+                  else Lexer.Position
+                    (P.Stream,
+                     P.Stream.Tokens
+                       (Positive'Min (P.Pos, P.Stream.Tokens.Last_Index))));
+            begin
+               raise Scene_Error with Where & ": error: internal error ("
+                 & Ada.Exceptions.Exception_Name (E) & ": "
+                 & Ada.Exceptions.Exception_Message (E) & ")";
+            end;
+      end;
+      Into := P.World;
+   end Parse;
+
+   procedure Load (Path : String; Into : out Scenes.World) is
+      Text, Problem : Ada.Strings.Unbounded.Unbounded_String;
+      use type Ada.Strings.Unbounded.Unbounded_String;
+   begin
+      Lexer.Read_File (Path, Text, Problem);
+      if Problem /= Ada.Strings.Unbounded.Null_Unbounded_String then
+         raise Scene_Error with Path & ": error: "
+           & Ada.Strings.Unbounded.To_String (Problem);
+      end if;
+      Parse (Ada.Strings.Unbounded.To_String (Text), Path,
+             Lexer.Folder_Of (Path),
+             Ada.Directories.Full_Name (Path), Into);
+   end Load;
+
+   procedure Load_String
+     (Text : String; Name : String; Into : out Scenes.World;
+      Folder : String := ".") is
+   begin
+      Parse (Text, Name, Folder, "", Into);
+   end Load_String;
+
+end M_Dart.Scene_Files;
