@@ -42,10 +42,15 @@ test: build-checked
 examples: build
 	cd build && ../$(BIN)/release/ch07_sphere_tracer && ../$(BIN)/release/ch09_sampling
 
+SCENES := sphere box cylinder cone torus plane disk rectangle triangle csg mesh tour
+
 # The pictures of docs/images, made by the tool and the examples themselves.
 images: build
 	$(BIN)/release/mdart render -q -o docs/images/default.png
 	cd docs/images && ../../$(BIN)/release/ch07_sphere_tracer && ../../$(BIN)/release/ch09_sampling
+	for s in $(SCENES); do \
+	  $(BIN)/release/mdart render scenes/$$s.mdart -o docs/images/scene_$$s.png || exit 1; \
+	done
 
 clean:
 	rm -rf build render.png

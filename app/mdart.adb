@@ -5,7 +5,8 @@ with Mdart_Commands;
 
 --  mdart: the M-DART command-line renderer.
 --
---     mdart render [options]      render a picture (see `mdart render --help`)
+--     mdart render [SCENE] [options]   render a picture (`mdart render --help`)
+--     mdart check SCENE           validate a scene and summarize it
 --     mdart --help                what mdart does and how to call it
 --     mdart --version             the version
 --
@@ -17,7 +18,9 @@ procedure Mdart is
    use Ada.Text_IO;
 
    Usage : constant String :=
-     "usage: mdart render [-o FILE] [--resolution WxH] [options]" & ASCII.LF
+     "usage: mdart render [SCENE.mdart] [-o FILE] [--resolution WxH]"
+     & " [options]" & ASCII.LF
+     & "       mdart check SCENE.mdart" & ASCII.LF
      & "       mdart --help | --version";
 begin
    if Argument_Count = 0 then
@@ -37,14 +40,19 @@ begin
          Put_Line (Usage);
          New_Line;
          Put_Line ("commands:");
-         Put_Line ("  render    render the built-in default scene to a"
-                   & " picture (.png .ppm .pfm .hdr)");
+         Put_Line ("  render    render a scene file (or the built-in scene) to"
+                   & " a picture (.png .ppm .pfm .hdr)");
+         Put_Line ("  check     parse and validate a scene file and print a"
+                   & " summary, without rendering");
          New_Line;
          Put_Line ("`mdart render --help` lists the options of render.");
+         Put_Line ("The scene language: docs/scene-format.md.");
       elsif Command = "--version" or else Command = "-V" then
          Put_Line ("mdart " & M_Dart.Version);
       elsif Command = "render" then
          Set_Exit_Status (Exit_Status (Mdart_Commands.Render));
+      elsif Command = "check" then
+         Set_Exit_Status (Exit_Status (Mdart_Commands.Check));
       else
          Put_Line (Standard_Error,
                    "mdart: unknown command '" & Command

@@ -1,3 +1,4 @@
+with Ada.Characters.Handling;
 with Ada.Command_Line;
 with Ada.Exceptions;
 with Ada.Strings.Fixed;
@@ -10,19 +11,25 @@ with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
 with M_Dart.Images;
 with M_Dart.Random;
+with M_Dart.Rendering;
+with M_Dart.Scene_Files;
+with M_Dart.Scenes;
 with M_Dart.Sphere_Tracer;
 with M_Dart.StdTypes;       use M_Dart.StdTypes;
+with Scene_Summary;
 
 package body Mdart_Commands is
 
    use Ada.Text_IO;
+   use type M_Dart.Scenes.Integrator_Kind;
 
    Max_Side : constant := 16_384;
    --  The largest width or height accepted on the command line.
 
    type Resolution is record
-      Width, Height : Positive;
+      Width, Height : Natural;
    end record;
+   --  (0, 0): not given on the command line.
 
    function To_Resolution (Text : String) return Resolution is
       X : constant Natural := Ada.Strings.Fixed.Index (Text, "x");
@@ -56,7 +63,7 @@ package body Mdart_Commands is
            & Text & "'";
    end To_Positive;
 
-   function To_Seed (Text : String) return Natural is
+   function To_Seed (Text : String) return Integer is
    begin
       return Natural'Value (Text);
    exception
@@ -65,32 +72,62 @@ package body Mdart_Commands is
            & Text & "'";
    end To_Seed;
 
-   function To_Stops (Text : String) return LARGE_FLOAT is
+   type Stops is record
+      Given : Boolean := False;
+      Value : LARGE_FLOAT := 0.0;
+   end record;
+
+   function To_Stops (Text : String) return Stops is
       Value : LARGE_FLOAT;
    begin
       Value := LARGE_FLOAT'Value (Text);
-      if abs Value > 64.0 then
+      if not (abs Value <= 64.0) then
          raise Constraint_Error;
       end if;
-      return Value;
+      return (True, Value);
    exception
       when Constraint_Error =>
          raise Opt_Parse_Error with "expected a number of stops between -64"
            & " and 64, got '" & Text & "'";
    end To_Stops;
 
-   function To_Mapper (Text : String) return M_Dart.Colors.Tone_Mapper is
+   type Mapper_Option is (Unset, Clamp, Reinhard, ACES);
+
+   function To_Mapper (Text : String) return Mapper_Option is
    begin
       if Text = "clamp" then
-         return M_Dart.Colors.Clamp_Tone;
+         return Clamp;
       elsif Text = "reinhard" then
-         return M_Dart.Colors.Reinhard;
+         return Reinhard;
       elsif Text = "aces" then
-         return M_Dart.Colors.ACES;
+         return ACES;
       end if;
       raise Opt_Parse_Error with "expected clamp, reinhard or aces, got '"
         & Text & "'";
    end To_Mapper;
+
+   type Integrator_Option is
+     (Unset, Raycast, Whitted, Arealight, Path, AO, Radiosity);
+
+   function To_Integrator (Text : String) return Integrator_Option is
+   begin
+      for Option in Raycast .. Radiosity loop
+         if Ada.Characters.Handling.To_Lower (Option'Image) = Text then
+            return Option;
+         end if;
+      end loop;
+      raise Opt_Parse_Error with "expected raycast, whitted, arealight,"
+        & " path, ao or radiosity, got '" & Text & "'";
+   end To_Integrator;
+
+   function To_Threads (Text : String) return Natural is
+   begin
+      return Positive'Value (Text);
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected a positive number of threads,"
+           & " got '" & Text & "'";
+   end To_Threads;
 
    function Stderr_Is_Terminal return Boolean is
       function Isatty (Fd : Interfaces.C.int) return Interfaces.C.int
@@ -100,45 +137,77 @@ package body Mdart_Commands is
       return Isatty (2) /= 0;
    end Stderr_Is_Terminal;
 
+   function Trim (N : Long_Long_Integer) return String is
+     (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
+
    package Render_Options is
       Parser : Argument_Parser := Create_Argument_Parser
-        (Help         => "Render the built-in default scene: a few spheres"
-                         & " and ellipsoids placed by affine transformations,"
-                         & " lit by a point light (book chapter 7).",
+        (Help         => "Render a scene file (docs/scene-format.md) to a"
+                         & " picture. Without a scene, the built-in scene of"
+                         & " book chapter 7: spheres and ellipsoids placed by"
+                         & " affine transformations. Options override the"
+                         & " scene's settings.",
          Command_Name => "mdart render");
+
+      package Scene is new Parse_Positional_Arg_List
+        (Parser, "scene", "the scene file (.mdart); none: the built-in"
+         & " scene", Allow_Empty => True, Arg_Type => Unbounded_String);
 
       package Output is new Parse_Option
         (Parser, "-o", "--output", "the picture to write; its extension"
          & " picks the format: .png .ppm (tone-mapped sRGB), .pfm .hdr"
-         & " (linear); default render.png",
-         Unbounded_String, Default_Val => To_Unbounded_String ("render.png"));
+         & " (linear); default: the scene's output, else render.png",
+         Unbounded_String, Default_Val => Null_Unbounded_String);
 
       package Size is new Parse_Option
         (Parser, "", "--resolution", "width x height in pixels, e.g."
-         & " 800x600; default 640x480",
-         Resolution, Convert => To_Resolution, Default_Val => (640, 480));
+         & " 800x600; default: the scene's, or 640x480",
+         Resolution, Convert => To_Resolution, Default_Val => (0, 0));
 
       package Samples is new Parse_Option
         (Parser, "", "--spp", "samples per pixel (a square number gives"
-         & " jittered strata); default 16",
-         Positive, Convert => To_Positive, Default_Val => 16);
+         & " jittered strata); default: the scene's, or 16",
+         Natural, Convert => To_Positive, Default_Val => 0);
 
       package Seed is new Parse_Option
-        (Parser, "", "--seed", "the seed of every random sample; default 1",
-         Natural, Convert => To_Seed, Default_Val => 1);
+        (Parser, "", "--seed", "the seed of every random sample; default:"
+         & " the scene's, or 1",
+         Integer, Convert => To_Seed, Default_Val => -1);
+
+      package Integrator is new Parse_Option
+        (Parser, "", "--integrator", "raycast (the one there is yet),"
+         & " whitted, arealight, path, ao, radiosity",
+         Integrator_Option, Convert => To_Integrator, Default_Val => Unset);
+
+      package Threads is new Parse_Option
+        (Parser, "", "--threads", "render tasks; default: one per"
+         & " processor",
+         Natural, Convert => To_Threads, Default_Val => 0);
 
       package Tone is new Parse_Option
-        (Parser, "", "--tone-map", "clamp, reinhard or aces (default)",
-         M_Dart.Colors.Tone_Mapper, Convert => To_Mapper,
-         Default_Val => M_Dart.Colors.ACES);
+        (Parser, "", "--tone-map", "clamp, reinhard or aces; default: the"
+         & " scene's, or aces",
+         Mapper_Option, Convert => To_Mapper, Default_Val => Unset);
 
       package Exposure is new Parse_Option
-        (Parser, "", "--exposure", "exposure in stops; default 0",
-         LARGE_FLOAT, Convert => To_Stops, Default_Val => 0.0);
+        (Parser, "", "--exposure", "exposure in stops; default: the"
+         & " scene's, or 0",
+         Stops, Convert => To_Stops, Default_Val => (False, 0.0));
 
       package Quiet is new Parse_Flag
-        (Parser, "-q", "--quiet", "no progress on standard error");
+        (Parser, "-q", "--quiet", "no progress or statistics on standard"
+         & " error");
    end Render_Options;
+
+   package Check_Options is
+      Parser : Argument_Parser := Create_Argument_Parser
+        (Help         => "Parse and validate a scene file and print what"
+                         & " it holds, without rendering.",
+         Command_Name => "mdart check");
+
+      package Scene is new Parse_Positional_Arg
+        (Parser, "scene", "the scene file (.mdart)", Unbounded_String);
+   end Check_Options;
 
    function Arguments_After_Command return XString_Array is
       use Ada.Command_Line;
@@ -154,7 +223,7 @@ package body Mdart_Commands is
      (Parser : in out Argument_Parser; Parsed : out Parsed_Arguments)
       return Boolean
    is
-      Arguments : constant XString_Array := Arguments_After_Command;
+      Arguments  : constant XString_Array := Arguments_After_Command;
       Wants_Help : Boolean := False;
       OK         : Boolean;
    begin
@@ -173,41 +242,181 @@ package body Mdart_Commands is
    --  Parse the arguments after the command word; on a mistake, one line on
    --  standard error and False.
 
-   function Render return Status is
+   procedure Print_Error (Message : String) is
+   begin
+      Put_Line (Standard_Error, Message);
+   end Print_Error;
+
+   procedure Print_Warnings (W : M_Dart.Scenes.World) is
+   begin
+      for Warning of W.Warnings loop
+         Put_Line (Standard_Error, To_String (Warning));
+      end loop;
+   end Print_Warnings;
+
+   function Render_Default (Parsed : Parsed_Arguments) return Status is
       use Render_Options;
       use M_Dart;
+      Path   : constant String :=
+        (if Length (Output.Get (Parsed)) = 0 then "render.png"
+         else To_String (Output.Get (Parsed)));
+      Res    : constant Resolution :=
+        (if Size.Get (Parsed).Width = 0 then (640, 480)
+         else Size.Get (Parsed));
+      Canvas : Graphics.File_Canvases.File_Canvas;
+      Scene  : constant Sphere_Tracer.Scene := Sphere_Tracer.Default_Scene;
+      Mapper : constant Mapper_Option := Tone.Get (Parsed);
+   begin
+      Canvas.Initialize
+        (Res.Width, Res.Height, Path,
+         Transform     =>
+           (Exposure => Exposure.Get (Parsed).Value,
+            Mapper   => (case Mapper is
+                            when Clamp            => Colors.Clamp_Tone,
+                            when Reinhard         => Colors.Reinhard,
+                            when ACES | Unset     => Colors.ACES)),
+         Show_Progress => not Quiet.Get (Parsed) and then Stderr_Is_Terminal);
+      Sphere_Tracer.Render
+        (Scene, Sphere_Tracer.Default_Camera
+                  (LARGE_FLOAT (Res.Width) / LARGE_FLOAT (Res.Height)),
+         Canvas,
+         Samples_Per_Pixel =>
+           (if Samples.Get (Parsed) = 0 then 16 else Samples.Get (Parsed)),
+         Seed              =>
+           Random.Unsigned_64 (Integer'Max (Seed.Get (Parsed), 1)));
+      Canvas.Finish;
+      return 0;
+   end Render_Default;
+
+   function Render_Scene
+     (Parsed : Parsed_Arguments; Scene_Path : String) return Status
+   is
+      use Render_Options;
+      use M_Dart;
+      W : Scenes.World;
+   begin
+      Scene_Files.Load (Scene_Path, W);
+      Print_Warnings (W);
+
+      --  Command-line options override the scene's settings.
+      if Size.Get (Parsed).Width /= 0 then
+         W.Settings.Width := Size.Get (Parsed).Width;
+         W.Settings.Height := Size.Get (Parsed).Height;
+      end if;
+      if Samples.Get (Parsed) /= 0 then
+         W.Settings.Samples := Samples.Get (Parsed);
+      end if;
+      if Seed.Get (Parsed) >= 0 then
+         W.Settings.Seed := Random.Unsigned_64 (Seed.Get (Parsed));
+      end if;
+      if Length (Output.Get (Parsed)) /= 0 then
+         W.Settings.Output := Output.Get (Parsed);
+      end if;
+      case Tone.Get (Parsed) is
+         when Unset    => null;
+         when Clamp    => W.Settings.Tone := Colors.Clamp_Tone;
+         when Reinhard => W.Settings.Tone := Colors.Reinhard;
+         when ACES     => W.Settings.Tone := Colors.ACES;
+      end case;
+      if Exposure.Get (Parsed).Given then
+         W.Settings.Exposure := Exposure.Get (Parsed).Value;
+      end if;
+      case Integrator.Get (Parsed) is
+         when Unset     => null;
+         when Raycast   => W.Settings.Integrator := Scenes.Ray_Cast;
+         when Whitted   => W.Settings.Integrator := Scenes.Whitted;
+         when Arealight => W.Settings.Integrator := Scenes.Area_Light;
+         when Path      => W.Settings.Integrator := Scenes.Path;
+         when AO        => W.Settings.Integrator := Scenes.Ambient_Occlusion;
+         when Radiosity => W.Settings.Integrator := Scenes.Radiosity;
+      end case;
+      if W.Settings.Integrator /= Scenes.Ray_Cast then
+         Put_Line (Standard_Error,
+                   "mdart: warning: integrator "
+                   & Ada.Characters.Handling.To_Lower
+                       (W.Settings.Integrator'Image)
+                   & " is not available yet; rendering with raycast");
+      end if;
+
+      declare
+         Path   : constant String := To_String (W.Settings.Output);
+         Canvas : Graphics.File_Canvases.File_Canvas;
+         Stats  : Rendering.Statistics;
+         Quiet_Run : constant Boolean := Quiet.Get (Parsed);
+      begin
+         Canvas.Initialize
+           (W.Settings.Width, W.Settings.Height, Path,
+            Transform     => (Exposure => W.Settings.Exposure,
+                              Mapper   => W.Settings.Tone),
+            Show_Progress => not Quiet_Run and then Stderr_Is_Terminal);
+         Rendering.Render (W, Canvas, Stats, Threads.Get (Parsed));
+         Canvas.Finish;
+         if not Quiet_Run then
+            Put_Line (Standard_Error,
+                      "mdart: wrote " & Path & " ("
+                      & Trim (Long_Long_Integer (W.Settings.Width)) & "x"
+                      & Trim (Long_Long_Integer (W.Settings.Height)) & ", "
+                      & Trim (Long_Long_Integer (W.Settings.Samples))
+                      & " spp, " & Trim (Stats.Camera_Rays)
+                      & " camera rays in"
+                      & Duration'Image (Stats.Seconds) & " s on"
+                      & Stats.Threads'Image & " threads)");
+         end if;
+      end;
+      return 0;
+   end Render_Scene;
+
+   function Render return Status is
+      use Render_Options;
       Parsed : Parsed_Arguments;
    begin
       if not Parse (Parser, Parsed) then
          return 2;
       end if;
-
       declare
-         Path   : constant String := To_String (Output.Get (Parsed));
-         Res    : constant Resolution := Size.Get (Parsed);
-         Canvas : Graphics.File_Canvases.File_Canvas;
-         Scene  : constant Sphere_Tracer.Scene := Sphere_Tracer.Default_Scene;
+         Given : constant Scene.Result_Array := Scene.Get (Parsed);
       begin
-         Canvas.Initialize
-           (Res.Width, Res.Height, Path,
-            Transform     => (Exposure => Exposure.Get (Parsed),
-                              Mapper   => Tone.Get (Parsed)),
-            Show_Progress =>
-              not Quiet.Get (Parsed) and then Stderr_Is_Terminal);
-         Sphere_Tracer.Render
-           (Scene, Sphere_Tracer.Default_Camera
-                     (LARGE_FLOAT (Res.Width) / LARGE_FLOAT (Res.Height)),
-            Canvas,
-            Samples_Per_Pixel => Samples.Get (Parsed),
-            Seed              => Random.Unsigned_64 (Seed.Get (Parsed)));
-         Canvas.Finish;
-         return 0;
+         if Given'Length > 1 then
+            Print_Error ("mdart render: one scene at a time, got"
+                         & Given'Length'Image);
+            return 2;
+         elsif Given'Length = 0 then
+            return Render_Default (Parsed);
+         else
+            return Render_Scene (Parsed, To_String (Given (Given'First)));
+         end if;
       end;
    exception
-      when E : Images.Output_Error | Images.Format_Error =>
-         Put_Line (Standard_Error,
-                   "mdart: error: " & Ada.Exceptions.Exception_Message (E));
+      when E : M_Dart.Images.Output_Error | M_Dart.Images.Format_Error =>
+         Print_Error ("mdart: error: " & Ada.Exceptions.Exception_Message (E));
+         return 1;
+      when E : M_Dart.Scene_Files.Scene_Error =>
+         Print_Error (Ada.Exceptions.Exception_Message (E));
          return 1;
    end Render;
+
+   function Check return Status is
+      use Check_Options;
+      use M_Dart;
+      Parsed : Parsed_Arguments;
+      W      : Scenes.World;
+   begin
+      if not Parse (Parser, Parsed) then
+         return 2;
+      end if;
+      declare
+         Path : constant String := To_String (Scene.Get (Parsed));
+      begin
+         Scene_Files.Load (Path, W);
+         Print_Warnings (W);
+         Put_Line (Path & ": ok");
+         Put_Line (Scene_Summary.Summary (W));
+      end;
+      return 0;
+   exception
+      when E : M_Dart.Scene_Files.Scene_Error =>
+         Print_Error (Ada.Exceptions.Exception_Message (E));
+         return 1;
+   end Check;
 
 end Mdart_Commands;

@@ -7,8 +7,16 @@ package Mdart_Commands is
    subtype Status is Integer range 0 .. 2;
 
    function Render return Status;
-   --  mdart render [-o FILE] [--resolution WxH] [--spp N] [--seed N]
+   --  mdart render [SCENE.mdart] [-o FILE] [--resolution WxH] [--spp N]
+   --               [--seed N] [--integrator NAME] [--threads N]
    --               [--tone-map clamp|reinhard|aces] [--exposure STOPS]
    --               [--quiet]
+   --  Without a scene, the built-in scene of book chapter 7.  Options
+   --  override the scene's settings.
+
+   function Check return Status;
+   --  mdart check SCENE.mdart: parse and validate the scene and print a
+   --  summary (objects by kind, triangles, lights, materials, bounds,
+   --  camera) without rendering.
 
 end Mdart_Commands;

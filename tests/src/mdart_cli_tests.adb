@@ -9,6 +9,7 @@ with M_Dart.Colors;
 with M_Dart.Graphics.Image_Canvases;
 with M_Dart.Images;      use M_Dart.Images;
 with M_Dart.Images.PNG;
+with M_Dart.Images.PPM;
 with M_Dart.Sphere_Tracer;
 with M_Dart.StdTypes;    use M_Dart.StdTypes;
 with Test_Support;       use Test_Support;
@@ -158,6 +159,96 @@ package body Mdart_Cli_Tests is
               "no temporary file left");
    end Test_Render;
 
+   procedure Write_Text (Path, Text : String) is
+      File : Ada.Text_IO.File_Type;
+   begin
+      Ada.Text_IO.Create (File, Ada.Text_IO.Out_File, Path);
+      Ada.Text_IO.Put (File, Text);
+      Ada.Text_IO.Close (File);
+   end Write_Text;
+
+   procedure Test_Check_Scene (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Scene : constant String := Scratch ("check.mdart");
+      R     : Run_Result;
+   begin
+      Write_Text
+        (Scene,
+         "sphere { }" & ASCII.LF
+         & "sphere { center (3, 0, 0) }" & ASCII.LF
+         & "box { min (0, 0, 0) max (1, 2, 3) }" & ASCII.LF
+         & "mesh { points [(0,0,0), (1,0,0), (0,1,0), (1,1,0)]"
+         & " faces [(0,1,2), (1,3,2)] }" & ASCII.LF
+         & "light point { }" & ASCII.LF
+         & "light ambient { }" & ASCII.LF);
+      R := Run ("check " & Scene);
+      Assert (R.Status = 0, "check exits 0: " & Text (R));
+      Assert (Contains (R, "objects: 4 (box 1, mesh 1, sphere 2)"),
+              "objects by kind: " & Text (R));
+      Assert (Contains (R, "triangles: 2"), "triangles: " & Text (R));
+      Assert (Contains (R, "lights: 2 (ambient 1, point 1)"),
+              "lights by kind: " & Text (R));
+      --  The spheres span x from -1 to 4, the box reaches y = 2, z = 3.
+      Assert (Contains (R, "bounds: (-1.000, -1.000, -1.000) .. "
+                        & "(4.000, 2.000, 3.000)"),
+              "bounds: " & Text (R));
+   end Test_Check_Scene;
+
+   procedure Test_Scene_Error (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Scene  : constant String := Scratch ("broken.mdart");
+      Output : constant String := Scratch ("broken.png");
+      R      : Run_Result;
+   begin
+      if Ada.Directories.Exists (Output) then
+         Ada.Directories.Delete_File (Output);
+      end if;
+      Write_Text
+        (Scene,
+         "material glass_ball matte { color (1, 1, 1) }" & ASCII.LF
+         & "sphere {" & ASCII.LF
+         & "  radius -2" & ASCII.LF
+         & "}" & ASCII.LF);
+      R := Run ("render " & Scene & " -o " & Output);
+      Assert (R.Status = 1, "a bad scene exits 1, got" & R.Status'Image
+              & ": " & Text (R));
+      Assert (Contains (R, Scene & ":3:"), "the message names file and line: "
+              & Text (R));
+      Assert (Contains (R, "error:"), "an error line: " & Text (R));
+      Assert (Lines (R) = 1, "one line: " & Text (R));
+      Assert (not Ada.Directories.Exists (Output), "no picture written");
+      R := Run ("check " & Scene);
+      Assert (R.Status = 1 and then Contains (R, Scene & ":3:"),
+              "check reports the same error: " & Text (R));
+   end Test_Scene_Error;
+
+   procedure Test_Render_Scene (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Scene  : constant String := Scratch ("small.mdart");
+      Output : constant String := Scratch ("small.ppm");
+      R      : Run_Result;
+   begin
+      Write_Text
+        (Scene,
+         "settings { resolution 16 12  samples 1  background (1, 0, 0)"
+         & "  tone_map clamp }" & ASCII.LF);
+      R := Run ("render " & Scene & " --quiet -o " & Output);
+      Assert (R.Status = 0, "render of an empty scene exits 0: " & Text (R));
+      declare
+         Picture : constant Byte_Raster := M_Dart.Images.PPM.Read (Output);
+      begin
+         Assert (Picture.Width = 16 and then Picture.Height = 12,
+                 "the scene's resolution");
+         Assert (Picture.Sample (5, 5, 1) = 255
+                 and then Picture.Sample (5, 5, 2) = 0,
+                 "the background, red");
+      end;
+      R := Run ("render " & Scene & " --quiet --resolution 8x4 -o " & Output);
+      Assert (R.Status = 0, "render with --resolution: " & Text (R));
+      Assert (M_Dart.Images.PPM.Read (Output).Width = 8,
+              "--resolution overrides the scene");
+   end Test_Render_Scene;
+
    overriding procedure Register_Tests (T : in out Case_Type) is
    begin
       Register_Routine (T, Test_Version_And_Help'Access, "--version, --help");
@@ -167,6 +258,12 @@ package body Mdart_Cli_Tests is
                         "bad output: exit 1, no file");
       Register_Routine (T, Test_Render'Access,
                         "render writes the default scene");
+      Register_Routine (T, Test_Check_Scene'Access,
+                        "check prints the right counts");
+      Register_Routine (T, Test_Scene_Error'Access,
+                        "a bad scene: file:line:col, exit 1, no file");
+      Register_Routine (T, Test_Render_Scene'Access,
+                        "render a scene file, options override it");
    end Register_Tests;
 
    function Suite return AUnit.Test_Suites.Access_Test_Suite is
