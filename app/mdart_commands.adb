@@ -10,6 +10,7 @@ with GNATCOLL.Strings;     use GNATCOLL.Strings;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
 with M_Dart.Images;
+with M_Dart.Materials;
 with M_Dart.Random;
 with M_Dart.Rendering;
 with M_Dart.Scene_Files;
@@ -254,6 +255,25 @@ package body Mdart_Commands is
       end loop;
    end Print_Warnings;
 
+   procedure Warn_About_Materials (W : M_Dart.Scenes.World) is
+      use M_Dart.Materials;
+      Warned : array (Material_Kind) of Boolean := [others => False];
+   begin
+      for M of W.Materials loop
+         if not Is_Shaded_Exactly (M.Kind) and then M.Kind /= Emissive
+           and then not Warned (M.Kind)
+         then
+            Warned (M.Kind) := True;
+            Put_Line (Standard_Error,
+                      "mdart: warning: the raycast integrator shades "
+                      & Ada.Characters.Handling.To_Lower (M.Kind'Image)
+                      & " materials by a diffuse approximation");
+         end if;
+      end loop;
+   end Warn_About_Materials;
+   --  One warning per material kind that the ray-cast integrator does not
+   --  shade as defined.
+
    function Render_Default (Parsed : Parsed_Arguments) return Status is
       use Render_Options;
       use M_Dart;
@@ -330,13 +350,14 @@ package body Mdart_Commands is
          when AO        => W.Settings.Integrator := Scenes.Ambient_Occlusion;
          when Radiosity => W.Settings.Integrator := Scenes.Radiosity;
       end case;
-      if W.Settings.Integrator /= Scenes.Ray_Cast then
+      if Integrator.Get (Parsed) not in Unset | Raycast then
          Put_Line (Standard_Error,
-                   "mdart: warning: integrator "
+                   "mdart: warning: the "
                    & Ada.Characters.Handling.To_Lower
-                       (W.Settings.Integrator'Image)
-                   & " is not available yet; rendering with raycast");
+                       (Integrator.Get (Parsed)'Image)
+                   & " integrator is not implemented yet: raycast is used");
       end if;
+      Warn_About_Materials (W);
 
       declare
          Path   : constant String := To_String (W.Settings.Output);
