@@ -37,6 +37,11 @@ package M_Dart.Scenes is
       Hammersley, Sobol);
    type Filter_Kind is (Box_Filter, Tent, Gaussian, Mitchell);
 
+   type Acceleration_Kind is (BVH, Grid, None);
+   --  How the renderer finds the objects a ray meets (book chapter 14):
+   --  a bounding volume hierarchy, the book's uniform grid, or testing
+   --  every object (`settings { acceleration bvh|grid|none }`).
+
    type Environment_Description is record
       Present   : Boolean := False;
       Color     : RGB_Color := Black;
@@ -90,6 +95,7 @@ package M_Dart.Scenes is
       Output           : Ada.Strings.Unbounded.Unbounded_String :=
         Ada.Strings.Unbounded.To_Unbounded_String ("render.png");
       Seed             : Random.Unsigned_64 := 1;
+      Acceleration     : Acceleration_Kind := BVH;
       Patch_Size       : LARGE_FLOAT := 0.25;
       Iterations       : Positive := 64;
       Tolerance        : LARGE_FLOAT := 1.0E-3;
