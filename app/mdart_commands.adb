@@ -1,15 +1,19 @@
+with Ada.Calendar;
 with Ada.Characters.Handling;
 with Ada.Command_Line;
 with Ada.Exceptions;
+with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
 with Interfaces.C;
+with GNATCOLL.JSON;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
 with GNATCOLL.Strings;     use GNATCOLL.Strings;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
 with M_Dart.Images;
+with M_Dart.Integrators;
 with M_Dart.Materials;
 with M_Dart.Random;
 with M_Dart.Rendering;
@@ -17,6 +21,7 @@ with M_Dart.Scene_Files;
 with M_Dart.Scenes;
 with M_Dart.Sphere_Tracer;
 with M_Dart.StdTypes;       use M_Dart.StdTypes;
+with Process_Info;
 with Scene_Summary;
 
 package body Mdart_Commands is
@@ -195,6 +200,11 @@ package body Mdart_Commands is
          & " scene's, or 0",
          Stops, Convert => To_Stops, Default_Val => (False, 0.0));
 
+      package Stats_File is new Parse_Option
+        (Parser, "", "--stats", "also write the statistics as JSON to this"
+         & " file",
+         Unbounded_String, Default_Val => Null_Unbounded_String);
+
       package Quiet is new Parse_Flag
         (Parser, "-q", "--quiet", "no progress or statistics on standard"
          & " error");
@@ -274,6 +284,99 @@ package body Mdart_Commands is
    --  One warning per material kind that the ray-cast integrator does not
    --  shade as defined.
 
+   type Render_Report is record
+      Parse_Seconds, Build_Seconds, Render_Seconds, Write_Seconds,
+      Total_Seconds : Duration;
+      Stats         : M_Dart.Rendering.Statistics;
+      Width, Height, Samples : Positive;
+      Triangles     : Natural;
+      Peak_Memory   : Long_Long_Integer;
+   end record;
+   --  What one render took, for the summary and for --stats.
+
+   function Seconds_Text (D : Duration) return String is
+     (Ada.Strings.Fixed.Trim (Duration'Image (D), Ada.Strings.Left));
+
+   function Rays_Per_Second (R : Render_Report) return Long_Long_Integer is
+     (if R.Render_Seconds > 0.0
+      then Long_Long_Integer
+        (Long_Float (M_Dart.Integrators.Total (R.Stats.Rays))
+         / Long_Float (R.Render_Seconds))
+      else 0);
+
+   function Summary_Text (R : Render_Report) return String is
+      Rays : M_Dart.Integrators.Ray_Counters renames R.Stats.Rays;
+      Per_Second : constant Long_Float :=
+        Long_Float (Rays_Per_Second (R)) / 1.0E6;
+      Tenths : constant Long_Long_Integer :=
+        Long_Long_Integer (Long_Float'Floor (Per_Second * 100.0 + 0.5));
+      Hundredths : constant String := Long_Long_Integer'Image
+        (100 + Tenths mod 100);
+   begin
+      return "  " & Trim (Long_Long_Integer (R.Width)) & "x"
+        & Trim (Long_Long_Integer (R.Height)) & ", "
+        & Trim (Long_Long_Integer (R.Samples)) & " spp, "
+        & Trim (Long_Long_Integer (R.Triangles)) & " triangles, "
+        & Trim (Long_Long_Integer (R.Stats.Threads)) & " threads" & ASCII.LF
+        & "  parse " & Seconds_Text (R.Parse_Seconds) & " s, build "
+        & Seconds_Text (R.Build_Seconds) & " s, render "
+        & Seconds_Text (R.Render_Seconds) & " s, write "
+        & Seconds_Text (R.Write_Seconds) & " s, total "
+        & Seconds_Text (R.Total_Seconds) & " s" & ASCII.LF
+        & "  rays: " & Trim (Rays.Camera) & " camera, "
+        & Trim (Rays.Shadow) & " shadow, " & Trim (Rays.Secondary)
+        & " secondary; " & Trim (Tenths / 100) & "."
+        & Hundredths (Hundredths'Last - 1 .. Hundredths'Last)
+        & " million rays/s" & ASCII.LF
+        & "  peak memory " & Trim (R.Peak_Memory / 2 ** 20) & " MiB";
+   end Summary_Text;
+
+   function JSON_Text (R : Render_Report) return String is
+      use GNATCOLL.JSON;
+      Object : constant JSON_Value := Create_Object;
+   begin
+      Object.Set_Field ("parse_seconds", Create (Long_Float (R.Parse_Seconds)));
+      Object.Set_Field ("load_seconds", Create (Long_Float (R.Parse_Seconds)));
+      Object.Set_Field ("build_seconds", Create (Long_Float (R.Build_Seconds)));
+      Object.Set_Field ("render_seconds",
+                        Create (Long_Float (R.Render_Seconds)));
+      Object.Set_Field ("write_seconds", Create (Long_Float (R.Write_Seconds)));
+      Object.Set_Field ("total_seconds", Create (Long_Float (R.Total_Seconds)));
+      Object.Set_Field ("camera_rays", Create (R.Stats.Rays.Camera));
+      Object.Set_Field ("shadow_rays", Create (R.Stats.Rays.Shadow));
+      Object.Set_Field ("secondary_rays", Create (R.Stats.Rays.Secondary));
+      Object.Set_Field ("rays_per_second", Create (Rays_Per_Second (R)));
+      Object.Set_Field ("peak_memory_bytes", Create (R.Peak_Memory));
+      Object.Set_Field ("threads", Create (R.Stats.Threads));
+      Object.Set_Field ("tiles", Create (R.Stats.Tiles));
+      Object.Set_Field ("width", Create (R.Width));
+      Object.Set_Field ("height", Create (R.Height));
+      Object.Set_Field ("samples", Create (R.Samples));
+      Object.Set_Field ("triangles", Create (R.Triangles));
+      return Write (Object);
+   end JSON_Text;
+
+   function To_Bytes (S : String) return M_Dart.Images.Byte_Array is
+   begin
+      return B : M_Dart.Images.Byte_Array (1 .. S'Length) do
+         for I in S'Range loop
+            B (Ada.Streams.Stream_Element_Offset (I - S'First + 1)) :=
+              Character'Pos (S (I));
+         end loop;
+      end return;
+   end To_Bytes;
+
+   function Triangle_Count (W : M_Dart.Scenes.World) return Natural is
+      Objects, Triangles : Natural := 0;
+   begin
+      W.Root.Count_Primitives (Objects, Triangles);
+      return Triangles;
+   end Triangle_Count;
+
+   procedure Accelerate (W : in out M_Dart.Scenes.World) is null;
+   --  Build the acceleration structure of Settings.Acceleration over the
+   --  scene (chapter 14).
+
    function Render_Default (Parsed : Parsed_Arguments) return Status is
       use Render_Options;
       use M_Dart;
@@ -313,9 +416,13 @@ package body Mdart_Commands is
    is
       use Render_Options;
       use M_Dart;
-      W : Scenes.World;
+      use type Ada.Calendar.Time;
+      W          : Scenes.World;
+      Started    : constant Ada.Calendar.Time := Ada.Calendar.Clock;
+      Parse_Time : Duration;
    begin
       Scene_Files.Load (Scene_Path, W);
+      Parse_Time := Ada.Calendar.Clock - Started;
       Print_Warnings (W);
 
       --  Command-line options override the scene's settings.
@@ -360,29 +467,50 @@ package body Mdart_Commands is
       Warn_About_Materials (W);
 
       declare
-         Path   : constant String := To_String (W.Settings.Output);
-         Canvas : Graphics.File_Canvases.File_Canvas;
-         Stats  : Rendering.Statistics;
-         Quiet_Run : constant Boolean := Quiet.Get (Parsed);
+         Path       : constant String := To_String (W.Settings.Output);
+         Canvas     : Graphics.File_Canvases.File_Canvas;
+         Stats      : Rendering.Statistics;
+         Quiet_Run  : constant Boolean := Quiet.Get (Parsed);
+         Build_Start : Ada.Calendar.Time;
+         Build_Time : Duration;
+         Write_Time : Duration;
       begin
          Canvas.Initialize
            (W.Settings.Width, W.Settings.Height, Path,
             Transform     => (Exposure => W.Settings.Exposure,
                               Mapper   => W.Settings.Tone),
             Show_Progress => not Quiet_Run and then Stderr_Is_Terminal);
+         Build_Start := Ada.Calendar.Clock;
+         Accelerate (W);
+         Build_Time := Ada.Calendar.Clock - Build_Start;
          Rendering.Render (W, Canvas, Stats, Threads.Get (Parsed));
+         Build_Start := Ada.Calendar.Clock;
          Canvas.Finish;
-         if not Quiet_Run then
-            Put_Line (Standard_Error,
-                      "mdart: wrote " & Path & " ("
-                      & Trim (Long_Long_Integer (W.Settings.Width)) & "x"
-                      & Trim (Long_Long_Integer (W.Settings.Height)) & ", "
-                      & Trim (Long_Long_Integer (W.Settings.Samples))
-                      & " spp, " & Trim (Stats.Camera_Rays)
-                      & " camera rays in"
-                      & Duration'Image (Stats.Seconds) & " s on"
-                      & Stats.Threads'Image & " threads)");
-         end if;
+         Write_Time := Ada.Calendar.Clock - Build_Start;
+         declare
+            Report : constant Render_Report :=
+              (Parse_Seconds  => Parse_Time,
+               Build_Seconds  => Build_Time,
+               Render_Seconds => Stats.Seconds,
+               Write_Seconds  => Write_Time,
+               Total_Seconds  => Ada.Calendar.Clock - Started,
+               Stats          => Stats,
+               Width          => W.Settings.Width,
+               Height         => W.Settings.Height,
+               Samples        => W.Settings.Samples,
+               Triangles      => Triangle_Count (W),
+               Peak_Memory    => Process_Info.Peak_Memory_Bytes);
+         begin
+            if not Quiet_Run then
+               Put_Line (Standard_Error, "mdart: wrote " & Path);
+               Put_Line (Standard_Error, Summary_Text (Report));
+            end if;
+            if Length (Stats_File.Get (Parsed)) > 0 then
+               Images.Write_File_Atomically
+                 (To_String (Stats_File.Get (Parsed)),
+                  To_Bytes (JSON_Text (Report) & ASCII.LF));
+            end if;
+         end;
       end;
       return 0;
    end Render_Scene;

@@ -34,26 +34,60 @@ package body M_Dart.Graphics.File_Canvases is
       Target.Path := To_Unbounded_String (Path);
       Target.Transform := Transform;
       Target.Show_Progress := Show_Progress;
-      Target.Last_Percent := -1;
+      Target.Started := False;
    end Initialize;
+
+   function Clock_Text (Seconds : Duration) return String is
+      Whole   : constant Natural := Natural (Duration'Max (Seconds, 0.0));
+      Minutes : constant String := Natural'Image (Whole / 60);
+      Rest    : constant String := Natural'Image (100 + Whole mod 60);
+   begin
+      return Minutes (Minutes'First + 1 .. Minutes'Last) & ":"
+        & Rest (Rest'Last - 1 .. Rest'Last);
+   end Clock_Text;
+   --  "m:ss".
 
    overriding procedure Report_Progress
      (Target : in out File_Canvas; Done, Total : Natural)
    is
-      Percent : constant Natural :=
-        (if Total = 0 then 100 else 100 * Done / Total);
-      Text    : constant String := Percent'Image;
+      use type Ada.Calendar.Time;
+      Now      : constant Ada.Calendar.Time := Ada.Calendar.Clock;
+      Fraction : constant Float :=
+        (if Total = 0 then 1.0 else Float (Done) / Float (Total));
+      Width    : constant := 30;
+      Filled   : constant Natural := Natural (Float'Floor (Fraction * Float (Width)));
+      Percent  : constant String :=
+        Natural'Image (Natural (Float'Floor (Fraction * 100.0)));
    begin
-      if Target.Show_Progress and then Percent /= Target.Last_Percent then
-         Target.Last_Percent := Percent;
+      if not Target.Show_Progress then
+         return;
+      end if;
+      if not Target.Started then
+         Target.Started := True;
+         Target.Start := Now;
+         Target.Last_Shown := Now - 1.0;
+      end if;
+      --  A few updates a second, and always the last one.
+      if Done < Total and then Now - Target.Last_Shown < 0.25 then
+         return;
+      end if;
+      Target.Last_Shown := Now;
+      declare
+         Elapsed : constant Duration := Now - Target.Start;
+         Left    : constant String :=
+           (if Done = 0 then "?"
+            else Clock_Text (Elapsed * Duration ((1.0 - Fraction) / Fraction)));
+      begin
          Ada.Text_IO.Put
            (Ada.Text_IO.Standard_Error,
-            ASCII.CR & "rendering " & [1 .. 4 - Text'Length => ' '] & Text
-            & "%");
+            ASCII.CR & "rendering [" & [1 .. Filled => '#']
+            & [1 .. Width - Filled => '.'] & "] "
+            & [1 .. 4 - Percent'Length => ' '] & Percent & "%  "
+            & Clock_Text (Elapsed) & " elapsed, " & Left & " left ");
          if Done = Total then
             Ada.Text_IO.New_Line (Ada.Text_IO.Standard_Error);
          end if;
-      end if;
+      end;
    end Report_Progress;
 
    overriding procedure Finish (Target : in out File_Canvas) is

@@ -1,3 +1,4 @@
+with Ada.Calendar;
 with Ada.Strings.Unbounded;
 with M_Dart.Graphics.Image_Canvases;
 
@@ -23,8 +24,9 @@ package M_Dart.Graphics.File_Canvases is
 
    overriding procedure Report_Progress
      (Target : in out File_Canvas; Done, Total : Natural);
-   --  With Show_Progress, "rendering  42%" on standard error, updated in
-   --  place when the percentage changes.
+   --  With Show_Progress, a bar on standard error with the percentage, the
+   --  time elapsed since the first report and an estimate of the time
+   --  left, redrawn in place at most four times a second (and at the end).
 
    overriding procedure Finish (Target : in out File_Canvas);
    --  Write the file (Images.Files.Write); Images.Output_Error if it cannot.
@@ -37,7 +39,9 @@ private
       Path          : Ada.Strings.Unbounded.Unbounded_String;
       Transform     : Display_Transform;
       Show_Progress : Boolean := False;
-      Last_Percent  : Integer := -1;
+      Started       : Boolean := False;
+      Start         : Ada.Calendar.Time;
+      Last_Shown    : Ada.Calendar.Time;
    end record;
 
 end M_Dart.Graphics.File_Canvases;

@@ -20,8 +20,8 @@ package body M_Dart.Integrators.Ray_Cast is
       else W.Settings.Background);
 
    function Shade
-     (W : Scenes.World; Hit : Hit_Record; Towards_Eye : Vector3D)
-      return RGB_Color
+     (W : Scenes.World; Hit : Hit_Record; Towards_Eye : Vector3D;
+      Counters : in out Ray_Counters) return RGB_Color
    is
       Given : constant Material := Scenes.Material_Of (W, Hit.Material);
       --  Shade the side the ray comes from.
@@ -47,18 +47,22 @@ package body M_Dart.Integrators.Ray_Cast is
                Incoming  : constant Lights.Incident_Light :=
                  Lights.Illuminate (L, Hit.Point);
                Cos_Theta : constant LARGE_FLOAT := N * Incoming.Direction;
-            begin
-               if Cos_Theta > 0.0
+               Lit       : Boolean :=
+                 Cos_Theta > 0.0
                  and then Ng * Incoming.Direction > 0.0
-                 and then not Is_Black (Incoming.Irradiance)
-                 and then not W.Root.Occluded
+                 and then not Is_Black (Incoming.Irradiance);
+            begin
+               if Lit then
+                  Counters.Shadow := Counters.Shadow + 1;
+                  Lit := not W.Root.Occluded
                    (Make_Ray (Hit.Point + Ng * Offset (Hit.Point),
                               Incoming.Direction),
                     0.0,
                     (if Incoming.Distance = LARGE_FLOAT'Last
                      then Infinity
-                     else Incoming.Distance * (1.0 - 1.0E-9)))
-               then
+                     else Incoming.Distance * (1.0 - 1.0E-9)));
+               end if;
+               if Lit then
                   declare
                      E : constant RGB_Color :=
                        Incoming.Irradiance * Cos_Theta;
@@ -91,11 +95,15 @@ package body M_Dart.Integrators.Ray_Cast is
       return Result;
    end Shade;
 
-   function Radiance (W : Scenes.World; R : Ray) return RGB_Color is
+   function Radiance
+     (W : Scenes.World; R : Ray; Counters : in out Ray_Counters)
+      return RGB_Color
+   is
       Hit : Hit_Record;
    begin
+      Counters.Camera := Counters.Camera + 1;
       if W.Root.Intersect (R, 0.0, Infinity, Hit) then
-         return Shade (W, Hit, -Normalize (R.Direction));
+         return Shade (W, Hit, -Normalize (R.Direction), Counters);
       end if;
       return Escaped (W);
    end Radiance;

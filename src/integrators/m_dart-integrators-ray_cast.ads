@@ -28,15 +28,18 @@ with M_Dart.Scenes;
 
 package M_Dart.Integrators.Ray_Cast is
 
-   function Radiance (W : Scenes.World; R : Ray) return RGB_Color;
-   --  The radiance arriving along R (a camera ray) in W.
+   function Radiance
+     (W : Scenes.World; R : Ray; Counters : in out Ray_Counters)
+      return RGB_Color;
+   --  The radiance arriving along R (a camera ray) in W; the rays traced
+   --  are added to Counters.
 
    function Shade
-     (W : Scenes.World; Hit : Hit_Record; Towards_Eye : Vector3D)
-      return RGB_Color
+     (W : Scenes.World; Hit : Hit_Record; Towards_Eye : Vector3D;
+      Counters : in out Ray_Counters) return RGB_Color
      with Pre => abs (Length (Towards_Eye) - 1.0) < 1.0E-9;
    --  The radiance leaving the surface at Hit in the unit direction
-   --  Towards_Eye.
+   --  Towards_Eye; the shadow rays traced are added to Counters.
 
    function Escaped (W : Scenes.World) return RGB_Color;
    --  What a ray that hits nothing sees.

@@ -3,4 +3,23 @@
 --  Scenes.World; M_Dart.Rendering calls it for every pixel sample.
 
 package M_Dart.Integrators with Pure is
+
+   type Ray_Counters is record
+      Camera    : Long_Long_Integer := 0;
+      --  Rays from the camera.
+      Shadow    : Long_Long_Integer := 0;
+      --  Visibility rays towards lights.
+      Secondary : Long_Long_Integer := 0;
+      --  Every other ray: reflection, refraction, indirect bounces.
+   end record;
+   --  The rays one rendering task has traced.  Each task keeps its own and
+   --  the renderer adds them up at the end: no sharing on the hot path.
+
+   function "+" (Left, Right : Ray_Counters) return Ray_Counters is
+     ((Left.Camera + Right.Camera, Left.Shadow + Right.Shadow,
+       Left.Secondary + Right.Secondary));
+
+   function Total (C : Ray_Counters) return Long_Long_Integer is
+     (C.Camera + C.Shadow + C.Secondary);
+
 end M_Dart.Integrators;

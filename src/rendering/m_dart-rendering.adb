@@ -17,40 +17,47 @@ package body M_Dart.Rendering is
    package Elementary is
      new Ada.Numerics.Generic_Elementary_Functions (LARGE_FLOAT);
 
-   protected type Row_Queue (Height : Natural) is
-      procedure Take (Row : out Integer);
-      --  The next row to render, or -1 when there is none left.
-      procedure Finished;
-      --  One more row is done.
+   protected type Tile_Queue (Count : Natural) is
+      procedure Take (Tile : out Integer);
+      --  The next tile to render, or -1 when there is none left.
+      procedure Finished (Rays : Integrators.Ray_Counters);
+      --  A task has finished a tile and traced Rays since its last call.
       procedure Failed (Error : Ada.Exceptions.Exception_Occurrence);
       --  A task stopped with Error: stop handing out rows.
       entry Wait (Done : out Natural);
-      --  Block until the count of finished rows has changed since the
+      --  Block until the count of finished tiles has changed since the
       --  last Wait, then return it.
       function Error return Ada.Exceptions.Exception_Occurrence_Access;
+      function Rays return Integrators.Ray_Counters;
+      --  The sum of every task's rays.
    private
-      Next_Row  : Natural := 0;
+      Next_Tile : Natural := 0;
+      Total     : Integrators.Ray_Counters;
       Completed : Natural := 0;
       Reported  : Natural := 0;
       Stopped   : Boolean := False;
       Failure   : Ada.Exceptions.Exception_Occurrence_Access;
-   end Row_Queue;
+   end Tile_Queue;
 
-   protected body Row_Queue is
-      procedure Take (Row : out Integer) is
+   protected body Tile_Queue is
+      procedure Take (Tile : out Integer) is
       begin
-         if Stopped or else Next_Row >= Height then
-            Row := -1;
+         if Stopped or else Next_Tile >= Count then
+            Tile := -1;
          else
-            Row := Next_Row;
-            Next_Row := Next_Row + 1;
+            Tile := Next_Tile;
+            Next_Tile := Next_Tile + 1;
          end if;
       end Take;
 
-      procedure Finished is
+      procedure Finished (Rays : Integrators.Ray_Counters) is
+         use type Integrators.Ray_Counters;
       begin
          Completed := Completed + 1;
+         Total := Total + Rays;
       end Finished;
+
+      function Rays return Integrators.Ray_Counters is (Total);
 
       procedure Failed (Error : Ada.Exceptions.Exception_Occurrence) is
       begin
@@ -59,7 +66,7 @@ package body M_Dart.Rendering is
          end if;
          Stopped := True;
          --  Wake the waiting task: nothing more will come.
-         Completed := Height;
+         Completed := Count;
       end Failed;
 
       entry Wait (Done : out Natural)
@@ -71,17 +78,20 @@ package body M_Dart.Rendering is
 
       function Error return Ada.Exceptions.Exception_Occurrence_Access is
         (Failure);
-   end Row_Queue;
+   end Tile_Queue;
 
-   function Radiance (W : Scenes.World; R : Ray) return RGB_Color is
-     (Integrators.Ray_Cast.Radiance (W, R));
+   function Radiance
+     (W : Scenes.World; R : Ray; Counters : in out Integrators.Ray_Counters)
+      return RGB_Color is
+     (Integrators.Ray_Cast.Radiance (W, R, Counters));
    --  The integrator of W.Settings.Integrator: only ray casting exists yet.
 
    procedure Render
-     (W       : Scenes.World;
-      Target  : in out Graphics.Canvas'Class;
-      Stats   : out Statistics;
-      Threads : Natural := 0)
+     (W         : Scenes.World;
+      Target    : in out Graphics.Canvas'Class;
+      Stats     : out Statistics;
+      Threads   : Natural := 0;
+      Tile_Size : Positive := Default_Tile_Size)
    is
       Width   : constant Positive := Target.Width;
       Height  : constant Positive := Target.Height;
@@ -96,65 +106,79 @@ package body M_Dart.Rendering is
       Count   : constant Positive :=
         (if Threads > 0 then Threads
          else Positive (System.Multiprocessors.Number_Of_CPUs));
+      Across  : constant Positive := (Width + Tile_Size - 1) / Tile_Size;
+      Down    : constant Positive := (Height + Tile_Size - 1) / Tile_Size;
+      Tiles   : constant Positive := Across * Down;
       Picture : Images.Image := Images.Create (Width, Height);
-      Queue   : Row_Queue (Height);
+      Queue   : Tile_Queue (Tiles);
       Start   : constant Ada.Calendar.Time := Ada.Calendar.Clock;
 
-      procedure Render_Row (Y : Natural) is
+      procedure Render_Pixel
+        (X, Y : Natural; Counters : in out Integrators.Ray_Counters) is
       begin
-         for X in 0 .. Width - 1 loop
-            declare
-               Sum : RGB_Color := Black;
-            begin
-               for K in 0 .. Samples - 1 loop
-                  declare
-                     G : Random.Generator :=
-                       Random.Sample_Stream (W.Settings.Seed, X, Y, K);
-                     JX, JY, LU, LV : LARGE_FLOAT := 0.5;
-                     DX, DY : LARGE_FLOAT;
-                  begin
-                     if Samples > 1 then
-                        Random.Next_Float (G, JX);
-                        Random.Next_Float (G, JY);
-                     end if;
-                     if Grid and then Samples > 1 then
-                        DX := (LARGE_FLOAT (K mod Side) + JX)
-                          / LARGE_FLOAT (Side);
-                        DY := (LARGE_FLOAT (K / Side) + JY)
-                          / LARGE_FLOAT (Side);
-                     else
-                        DX := JX;
-                        DY := JY;
-                     end if;
-                     if Cameras.Aperture (Camera) > 0.0 then
-                        Random.Next_Float (G, LU);
-                        Random.Next_Float (G, LV);
-                     end if;
-                     Sum := Sum + Radiance
-                       (W, Cameras.Generate_Ray
-                             (Camera,
-                              (LARGE_FLOAT (X) + DX) / LARGE_FLOAT (Width),
-                              (LARGE_FLOAT (Y) + DY) / LARGE_FLOAT (Height),
-                              LU, LV));
-                  end;
-               end loop;
-               --  Distinct tasks write distinct rows of Picture.
-               Picture.Set (X, Y, Sum / LARGE_FLOAT (Samples));
-            end;
-         end loop;
-      end Render_Row;
+         declare
+            Sum : RGB_Color := Black;
+         begin
+            for K in 0 .. Samples - 1 loop
+               declare
+                  G : Random.Generator :=
+                    Random.Sample_Stream (W.Settings.Seed, X, Y, K);
+                  JX, JY, LU, LV : LARGE_FLOAT := 0.5;
+                  DX, DY : LARGE_FLOAT;
+               begin
+                  if Samples > 1 then
+                     Random.Next_Float (G, JX);
+                     Random.Next_Float (G, JY);
+                  end if;
+                  if Grid and then Samples > 1 then
+                     DX := (LARGE_FLOAT (K mod Side) + JX)
+                       / LARGE_FLOAT (Side);
+                     DY := (LARGE_FLOAT (K / Side) + JY)
+                       / LARGE_FLOAT (Side);
+                  else
+                     DX := JX;
+                     DY := JY;
+                  end if;
+                  if Cameras.Aperture (Camera) > 0.0 then
+                     Random.Next_Float (G, LU);
+                     Random.Next_Float (G, LV);
+                  end if;
+                  Sum := Sum + Radiance
+                    (W, Cameras.Generate_Ray
+                          (Camera,
+                           (LARGE_FLOAT (X) + DX) / LARGE_FLOAT (Width),
+                           (LARGE_FLOAT (Y) + DY) / LARGE_FLOAT (Height),
+                           LU, LV),
+                     Counters);
+               end;
+            end loop;
+            --  Distinct tasks write distinct pixels of Picture.
+            Picture.Set (X, Y, Sum / LARGE_FLOAT (Samples));
+         end;
+      end Render_Pixel;
 
       task type Worker with Storage_Size => 64 * 2 ** 20;
       --  A deep stack: a CSG level keeps tens of kilobytes of crossings
       --  per ray, and CSG and instances nest.
       task body Worker is
-         Row : Integer;
+         Tile     : Integer;
+         Counters : Integrators.Ray_Counters;
       begin
          loop
-            Queue.Take (Row);
-            exit when Row < 0;
-            Render_Row (Row);
-            Queue.Finished;
+            Queue.Take (Tile);
+            exit when Tile < 0;
+            declare
+               X0 : constant Natural := (Tile mod Across) * Tile_Size;
+               Y0 : constant Natural := (Tile / Across) * Tile_Size;
+            begin
+               for Y in Y0 .. Natural'Min (Y0 + Tile_Size, Height) - 1 loop
+                  for X in X0 .. Natural'Min (X0 + Tile_Size, Width) - 1 loop
+                     Render_Pixel (X, Y, Counters);
+                  end loop;
+               end loop;
+            end;
+            Queue.Finished (Counters);
+            Counters := (others => 0);
          end loop;
       exception
          when E : others =>
@@ -167,9 +191,9 @@ package body M_Dart.Rendering is
          Pool : array (1 .. Count) of Worker;
          pragma Unreferenced (Pool);
       begin
-         while Done < Height loop
+         while Done < Tiles loop
             Queue.Wait (Done);
-            Target.Report_Progress (Natural'Min (Done, Height), Height);
+            Target.Report_Progress (Natural'Min (Done, Tiles), Tiles);
          end loop;
       end;
       --  Every worker has ended here.
@@ -181,10 +205,10 @@ package body M_Dart.Rendering is
             Target.Set_Pixel (X, Y, Picture.Get (X, Y));
          end loop;
       end loop;
-      Stats := (Seconds     => Ada.Calendar."-" (Ada.Calendar.Clock, Start),
-                Camera_Rays => Long_Long_Integer (Width) * Long_Long_Integer
-                                 (Height) * Long_Long_Integer (Samples),
-                Threads     => Count);
+      Stats := (Seconds => Ada.Calendar."-" (Ada.Calendar.Clock, Start),
+                Rays    => Queue.Rays,
+                Threads => Count,
+                Tiles   => Tiles);
    end Render;
 
 end M_Dart.Rendering;

@@ -185,9 +185,11 @@ package body M_Dart.Rendering.Tests is
       Hit.Geometric_Normal := Hit.Normal;
       Hit.Material := Scenes.Add_Material (W, M);
       declare
-         Got : constant RGB_Color :=
-           Integrators.Ray_Cast.Shade (W, Hit, Eye);
+         Counters : Integrators.Ray_Counters;
+         Got      : constant RGB_Color :=
+           Integrators.Ray_Cast.Shade (W, Hit, Eye, Counters);
       begin
+         Assert (Counters.Shadow = 1, "one shadow ray towards the light");
          Assert_Near (Got.R, Want, 1.0E-12, "Lambert + normalized Phong");
       end;
    end Test_Phong;
@@ -195,20 +197,26 @@ package body M_Dart.Rendering.Tests is
    procedure Test_Threads_Do_Not_Matter (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       W      : Scenes.World;
-      One, Two : Graphics.Image_Canvases.Image_Canvas;
+      One, Two, Three : Graphics.Image_Canvases.Image_Canvas;
       Stats  : Statistics;
    begin
       Build (W);
       W.Settings.Samples := 4;
-      One.Initialize (40, 30);
-      Two.Initialize (40, 30);
-      Render (W, One, Stats, Threads => 1);
-      Render (W, Two, Stats, Threads => 3);
-      for Y in 0 .. 29 loop
-         for X in 0 .. 39 loop
-            Assert (One.Picture.Get (X, Y) = Two.Picture.Get (X, Y),
+      One.Initialize (70, 50);
+      Two.Initialize (70, 50);
+      Three.Initialize (70, 50);
+      Render (W, One, Stats, Threads => 1, Tile_Size => 16);
+      Assert (Stats.Tiles = 5 * 4, "70 x 50 in 16-pixel tiles: 5 x 4");
+      Assert (Stats.Rays.Camera = 70 * 50 * 4, "one camera ray per sample");
+      Assert (Stats.Rays.Shadow > 0, "shadow rays are counted");
+      Render (W, Two, Stats, Threads => 2, Tile_Size => 64);
+      Render (W, Three, Stats, Threads => 3, Tile_Size => 7);
+      for Y in 0 .. 49 loop
+         for X in 0 .. 69 loop
+            Assert (One.Picture.Get (X, Y) = Two.Picture.Get (X, Y)
+                    and then One.Picture.Get (X, Y) = Three.Picture.Get (X, Y),
                     "pixel" & X'Image & Y'Image
-                    & " differs between 1 and 3 threads");
+                    & " differs between thread counts or tile sizes");
          end loop;
       end loop;
    end Test_Threads_Do_Not_Matter;
@@ -219,7 +227,7 @@ package body M_Dart.Rendering.Tests is
                         "every pixel of an analytic scene");
       Register_Routine (T, Test_Phong'Access, "the Phong highlight");
       Register_Routine (T, Test_Threads_Do_Not_Matter'Access,
-                        "the same picture on 1 and 3 threads");
+                        "the same picture for any threads and tiles");
    end Register_Tests;
 
    function Suite return AUnit.Test_Suites.Access_Test_Suite is
