@@ -1,4 +1,5 @@
 with Ada.Directories;
+with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
@@ -18,6 +19,7 @@ package body Mdart_Cli_Tests is
 
    use AUnit.Test_Cases.Registration;
    use type Interfaces.Unsigned_8;
+   use type Ada.Streams.Stream_Element_Offset;
 
    type Case_Type is new Test_Case with null record;
    type Case_Access is access all Case_Type;
@@ -159,6 +161,16 @@ package body Mdart_Cli_Tests is
               "no temporary file left");
    end Test_Render;
 
+   function To_String (Data : M_Dart.Images.Byte_Array) return String is
+   begin
+      return S : String (1 .. Data'Length) do
+         for I in S'Range loop
+            S (I) := Character'Val
+              (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
+         end loop;
+      end return;
+   end To_String;
+
    procedure Write_Text (Path, Text : String) is
       File : Ada.Text_IO.File_Type;
    begin
@@ -232,8 +244,18 @@ package body Mdart_Cli_Tests is
         (Scene,
          "settings { resolution 16 12  samples 1  background (1, 0, 0)"
          & "  tone_map clamp }" & ASCII.LF);
-      R := Run ("render " & Scene & " --quiet -o " & Output);
+      R := Run ("render " & Scene & " --quiet -o " & Output & " --stats "
+                & Scratch ("small.json"));
       Assert (R.Status = 0, "render of an empty scene exits 0: " & Text (R));
+      declare
+         Stats : constant String :=
+           To_String (M_Dart.Images.Read_File (Scratch ("small.json")));
+      begin
+         Assert (Ada.Strings.Fixed.Index (Stats, """camera_rays"":192") > 0,
+                 "16 x 12 pixels, 1 sample: 192 camera rays: " & Stats);
+         Assert (Ada.Strings.Fixed.Index (Stats, """render_seconds"":") > 0,
+                 "the render time is in the statistics: " & Stats);
+      end;
       declare
          Picture : constant Byte_Raster := M_Dart.Images.PPM.Read (Output);
       begin
