@@ -5,6 +5,7 @@
 #   make build   build the library, the tool and the examples (release)
 #   make examples  run the chapter examples in build/
 #   make images  remake the pictures of docs/images with the tool and examples
+#   make bench   time mdart against POV-Ray and Mitsuba 3 (bench/README.md)
 #   make clean   remove build/ and the pictures `make run` wrote
 #
 # GPRFLAGS adds gprbuild switches, e.g. `make test GPRFLAGS=-j1`.
@@ -51,6 +52,11 @@ images: build
 	for s in $(SCENES); do \
 	  $(BIN)/release/mdart render scenes/$$s.mdart -o docs/images/scene_$$s.png || exit 1; \
 	done
+
+# The scenes are written into build/bench/, the results beside them.
+.PHONY: bench
+bench: build
+	python3 bench/generate.py && python3 bench/run.py
 
 clean:
 	rm -rf build render.png

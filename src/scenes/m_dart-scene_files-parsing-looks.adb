@@ -8,20 +8,6 @@ with M_Dart.Scene_Files.Parsing.Shapes;
 
 package body M_Dart.Scene_Files.Parsing.Looks is
 
-   function Contains_Word (List, Word : String) return Boolean is
-      Start : Natural := List'First;
-   begin
-      for I in List'First .. List'Last + 1 loop
-         if I > List'Last or else List (I) = ' ' then
-            if I > Start and then List (Start .. I - 1) = Word then
-               return True;
-            end if;
-            Start := I + 1;
-         end if;
-      end loop;
-      return False;
-   end Contains_Word;
-
    function Color_Image (C : RGB_Color) return String is
      (Image (Value'(3, C.R, C.G, C.B)));
 

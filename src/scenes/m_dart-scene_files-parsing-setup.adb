@@ -8,20 +8,6 @@ package body M_Dart.Scene_Files.Parsing.Setup is
 
    use Scenes;
 
-   function Contains_Word (List, Word : String) return Boolean is
-      Start : Natural := List'First;
-   begin
-      for I in List'First .. List'Last + 1 loop
-         if I > List'Last or else List (I) = ' ' then
-            if I > Start and then List (Start .. I - 1) = Word then
-               return True;
-            end if;
-            Start := I + 1;
-         end if;
-      end loop;
-      return False;
-   end Contains_Word;
-
    --------------
    -- Settings --
    --------------

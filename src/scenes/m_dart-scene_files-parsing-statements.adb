@@ -140,11 +140,7 @@ package body M_Dart.Scene_Files.Parsing.Statements is
                   elsif Shapes.Is_Object_Kind (Name) then
                      Sink.Append (Placed_Object'(Shapes.Object (P), At_Token));
                   elsif Where = Inside_Object
-                    and then (Name = "settings" or else Name = "camera"
-                              or else Name = "material"
-                              or else Name = "texture"
-                              or else Name = "define" or else Name = "light"
-                              or else Name = "environment")
+                    and then Contains_Word (Top_Level_Statements, Name)
                   then
                      Fail_Here (P, "'" & Name & "' cannot appear inside an "
                                 & "object: only objects, let and for can");

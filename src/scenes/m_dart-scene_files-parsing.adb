@@ -17,19 +17,37 @@ package body M_Dart.Scene_Files.Parsing is
    Reserved  : constant String :=
      "true false pi inf let for in step include";
 
-   function Contains_Word (List, Word : String) return Boolean is
+   procedure For_Each_Word
+     (List : String; Action : not null access procedure (Word : String)) is
       Start : Natural := List'First;
    begin
       for I in List'First .. List'Last + 1 loop
          if I > List'Last or else List (I) = ' ' then
-            if I > Start and then List (Start .. I - 1) = Word then
-               return True;
+            if I > Start then
+               Action (List (Start .. I - 1));
             end if;
             Start := I + 1;
          end if;
       end loop;
-      return False;
-   end Contains_Word;
+   end For_Each_Word;
+
+   function Word_Number (List, Word : String) return Natural is
+      Count, Found : Natural := 0;
+
+      procedure Check (Candidate : String) is
+      begin
+         Count := Count + 1;
+         if Found = 0 and then Candidate = Word then
+            Found := Count;
+         end if;
+      end Check;
+   begin
+      For_Each_Word (List, Check'Access);
+      return Found;
+   end Word_Number;
+
+   function Contains_Word (List, Word : String) return Boolean is
+     (Word_Number (List, Word) /= 0);
 
    ------------
    -- Values --
@@ -294,17 +312,14 @@ package body M_Dart.Scene_Files.Parsing is
    function Closest_Match (Word : String; Candidates : String)
      return Best_Match
    is
-      Best  : Best_Match;
-      Start : Natural := Candidates'First;
+      Best : Best_Match;
+
+      procedure Consider_One (Candidate : String) is
+      begin
+         Consider (Best, Word, Candidate);
+      end Consider_One;
    begin
-      for I in Candidates'First .. Candidates'Last + 1 loop
-         if I > Candidates'Last or else Candidates (I) = ' ' then
-            if I > Start then
-               Consider (Best, Word, Candidates (Start .. I - 1));
-            end if;
-            Start := I + 1;
-         end if;
-      end loop;
+      For_Each_Word (Candidates, Consider_One'Access);
       return Best;
    end Closest_Match;
 
@@ -505,6 +520,35 @@ package body M_Dart.Scene_Files.Parsing is
       end loop;
    end Check_Finite;
 
+   function Combine
+     (P : Parser; Op : Positive; Left, Right : Value) return Value
+   is
+      --  Left Op Right, component by component (a number standing for every
+      --  component of the other side), for the operator token Op: '+', '-',
+      --  '*' or '/'.  Expression and Product share it.
+      K : constant Token_Kind := P.Stream.Tokens.Element (Op).Kind;
+      R : Value;
+   begin
+      R.Size := Common_Size (P, Op, Left, Right);
+      for I in 1 .. R.Size loop
+         declare
+            A : constant LARGE_FLOAT := Component (Left, I);
+            B : constant LARGE_FLOAT := Component (Right, I);
+         begin
+            if K = Slash and then B = 0.0 then
+               Fail (P, Op, "division by zero");
+            end if;
+            Set (R, I, (case K is
+                           when Plus  => A + B,
+                           when Minus => A - B,
+                           when Star  => A * B,
+                           when others => A / B));
+         end;
+      end loop;
+      Check_Finite (P, Op, R, "the result of '" & Symbol_Of (K) & "'");
+      return R;
+   end Combine;
+
    function Product (P : in out Parser) return Value;
 
    function Expression (P : in out Parser) return Value is
@@ -512,24 +556,14 @@ package body M_Dart.Scene_Files.Parsing is
    begin
       while Kind (P) in Plus | Minus loop
          declare
-            Op    : constant Positive := P.Pos;
-            Minus_Op : constant Boolean := Kind (P) = Minus;
-            Right : Value;
-            Size  : Value_Size;
-            R     : Value;
+            Op : constant Positive := P.Pos;
          begin
             Advance (P);
-            Right := Product (P);
-            Size := Common_Size (P, Op, Left, Right);
-            R.Size := Size;
-            for I in 1 .. Size loop
-               Set (R, I, (if Minus_Op
-                           then Component (Left, I) - Component (Right, I)
-                           else Component (Left, I) + Component (Right, I)));
-            end loop;
-            Check_Finite (P, Op, R, "the result of '"
-                          & (if Minus_Op then "-" else "+") & "'");
-            Left := R;
+            declare
+               Right : constant Value := Product (P);
+            begin
+               Left := Combine (P, Op, Left, Right);
+            end;
          end;
       end loop;
       return Left;
@@ -540,27 +574,14 @@ package body M_Dart.Scene_Files.Parsing is
    begin
       while Kind (P) in Star | Slash loop
          declare
-            Op     : constant Positive := P.Pos;
-            Divide : constant Boolean := Kind (P) = Slash;
-            Right  : Value;
-            Size   : Value_Size;
-            R      : Value;
+            Op : constant Positive := P.Pos;
          begin
             Advance (P);
-            Right := Term (P);
-            Size := Common_Size (P, Op, Left, Right);
-            R.Size := Size;
-            for I in 1 .. Size loop
-               if Divide and then Component (Right, I) = 0.0 then
-                  Fail (P, Op, "division by zero");
-               end if;
-               Set (R, I, (if Divide
-                           then Component (Left, I) / Component (Right, I)
-                           else Component (Left, I) * Component (Right, I)));
-            end loop;
-            Check_Finite (P, Op, R, "the result of '"
-                          & (if Divide then "/" else "*") & "'");
-            Left := R;
+            declare
+               Right : constant Value := Term (P);
+            begin
+               Left := Combine (P, Op, Left, Right);
+            end;
          end;
       end loop;
       return Left;

@@ -120,6 +120,21 @@ private package M_Dart.Scene_Files.Parsing is
       Depth       : Natural := 0;
    end record;
 
+   ----------------
+   -- Word lists --
+   ----------------
+
+   --  The parser names its sets of words (parameters, kinds, choices) by
+   --  strings of names separated by spaces.
+
+   procedure For_Each_Word
+     (List : String; Action : not null access procedure (Word : String));
+   --  Call Action with each name of List, in order.
+   function Word_Number (List, Word : String) return Natural;
+   --  The place of Word in List (1 for the first name), 0 if it is not one.
+   function Contains_Word (List, Word : String) return Boolean;
+   --  Whether Word is one of the names of List.
+
    ------------
    -- Tokens --
    ------------
