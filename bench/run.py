@@ -326,6 +326,16 @@ def times_of(run):
         if t.get("rays_per_second") is None and rays and s.get("render_seconds"):
             t["rays_per_second"] = rays / s["render_seconds"]
         t["source"] = "stats"
+        t["all_stats"] = s
+        # The time before rendering that is not the build: whatever mdart
+        # counts in parse and load (they may overlap), derived from the total
+        # when it has one.
+        if s.get("total_seconds") is not None and s.get("render_seconds") is not None:
+            t["load_total"] = max(0.0, s["total_seconds"] - s["render_seconds"]
+                                  - (s.get("build_seconds") or 0)
+                                  - (s.get("write_seconds") or 0))
+        else:
+            t["load_total"] = (s.get("parse_seconds") or 0) + (s.get("load_seconds") or 0)
     elif run.get("summary"):
         sm = run["summary"]
         t["render_seconds"] = sm["render_seconds"]
@@ -633,7 +643,11 @@ def main():
                f" (render time from {big['source']})")
     else:
         target("growth: render 10^6 ≤ 2 × render 10^4 (2 threads)", "SKIP", "no render times")
-    if big.get("build_seconds") is not None:
+    if big.get("build_seconds") == 0 and (big.get("load_total") or 0) > 0.05:
+        target("BVH build of 10^6 triangles < 1.0 s (2 threads)", "SKIP",
+               f"mdart reports build_seconds 0 for 10^6 triangles: the BVH build is"
+               f" not timed apart from the load ({big['load_total']:.2f} s)")
+    elif big.get("build_seconds") is not None:
         target("BVH build of 10^6 triangles < 1.0 s (2 threads)",
                "PASS" if big["build_seconds"] < 1.0 else "FAIL",
                f"{big['build_seconds']:.3f} s")
@@ -693,7 +707,7 @@ def main():
             rows1.append([name, prims] + ["error"] * 11)
             continue
         if b.get("source") == "stats":
-            load = (b.get("parse_seconds") or 0) + (b.get("load_seconds") or 0)
+            load = b.get("load_total")
             build = b.get("build_seconds")
         else:
             load, build = b.get("load_build_seconds"), None
@@ -711,7 +725,7 @@ def main():
             fmt(sp, 2) + "×" if sp else "–", fmt(spw, 2) + "×",
             fmt(b["rss"] / 2**20, 3), fmt(bpt, 3) if bpt else "–",
             fmt(net, 3) if net is not None else "–"])
-    load_head = "parse+load s" if feats["stats"] else "load+build s"
+    load_head = "load s" if feats["stats"] else "load+build s"
     table1 = md_table(["scene", "size", load_head, "build s", "render 1T s", "render 2T s",
                        "Mrays/s 1T", "Mrays/s 2T", "speed-up render", "speed-up wall",
                        "peak MiB", "bytes/tri", "net bytes/tri"], rows1)
@@ -760,6 +774,14 @@ def main():
                      + accel["skipped"])
     for k, v in peer_notes.items():
         notes.append(f"{k}: {v}.")
+    for name, row in accel["scenes"].items():
+        ref = row.get("bvh", {}).get("render_seconds")
+        others_t = [row.get(k, {}).get("render_seconds") for k in ("grid", "none")]
+        if ref and all(others_t) and all(abs(t - ref) <= 0.15 * ref for t in others_t):
+            notes.append(f"{name}: grid and none rendered within 15 % of the time of bvh"
+                         f" ({ref:.3f} s; {others_t[0]:.3f} s, {others_t[1]:.3f} s): the"
+                         " setting may not change the structure used yet, and then the"
+                         " identical images prove nothing.")
     if baseline_rss:
         notes.append(f"The process without geometry (floor and light, 640×480) peaks at"
                      f" {baseline_rss / 2**20:.0f} MiB.")

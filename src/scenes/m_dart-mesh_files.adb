@@ -417,6 +417,41 @@ package body M_Dart.Mesh_Files is
    package Integer_Vectors is
      new Ada.Containers.Vectors (Natural, Integer);
 
+   function Next_Keyword
+     (Text   : String;
+      Pos    : in out Positive;
+      Line   : in out Natural;
+      Cursor : out Line_Cursor;
+      First  : out Natural;
+      Last   : out Natural) return Boolean;
+   --  The next line of Text from Pos that has a token (blank and comment
+   --  lines are skipped): True with its first token, the keyword, at Text
+   --  (First .. Last) and Cursor after it; False at the end of Text.  Line
+   --  counts every line read; Pos moves to the start of the next line.
+
+   function Next_Keyword
+     (Text   : String;
+      Pos    : in out Positive;
+      Line   : in out Natural;
+      Cursor : out Line_Cursor;
+      First  : out Natural;
+      Last   : out Natural) return Boolean is
+   begin
+      Cursor := (Next => Pos, Last => Pos - 1);
+      First := Pos;
+      Last := Pos - 1;
+      while Pos <= Text'Last loop
+         Line := Line + 1;
+         Next_Line (Text, Pos, Cursor);
+         Next_Token (Text, Cursor, First, Last);
+         if Last >= First then
+            return True;
+         end if;
+      end loop;
+      return False;
+   end Next_Keyword;
+
+
    ---------
    -- MTL --
    ---------
@@ -484,49 +519,42 @@ package body M_Dart.Mesh_Files is
             end if;
          end Need_Material;
       begin
-         while Pos <= Text'Last loop
-            Line := Line + 1;
-            Next_Line (Text, Pos, Cursor);
-            Next_Token (Text, Cursor, F, L);
-            if L >= F then
-               declare
-                  Key : String renames Text (F .. L);
-               begin
-                  if Key = "newmtl" then
-                     Rest_Of_Line (Text, Cursor, F, L);
-                     if L < F then
-                        Fail ("'newmtl' without a name");
-                     end if;
-                     Materials.Append
-                       (Mesh_Material'(Name   => To_Unbounded_String
-                                                   (Text (F .. L)),
-                                       others => <>));
-                     Current := Materials.Last_Index;
-                  elsif Key = "Kd" then
-                     Need_Material (Key);
+         while Next_Keyword (Text, Pos, Line, Cursor, F, L) loop
+            declare
+               Key : String renames Text (F .. L);
+            begin
+               if Key = "newmtl" then
+                  Rest_Of_Line (Text, Cursor, F, L);
+                  if L < F then
+                     Fail ("'newmtl' without a name");
+                  end if;
+                  Materials.Append
+                    (Mesh_Material'(Name   => To_Unbounded_String
+                                                (Text (F .. L)),
+                                    others => <>));
+                  Current := Materials.Last_Index;
+               elsif Key in "Kd" | "Ks" | "Ke" | "Ns" | "d" | "Tr" | "Ni"
+                              | "map_Kd"
+               then
+                  --  The properties of the material being defined.
+                  Need_Material (Key);
+                  if Key = "Kd" then
                      Materials (Current).Diffuse := Color;
                   elsif Key = "Ks" then
-                     Need_Material (Key);
                      Materials (Current).Specular := Color;
                   elsif Key = "Ke" then
-                     Need_Material (Key);
                      Materials (Current).Emission := Color;
                   elsif Key = "Ns" then
-                     Need_Material (Key);
                      Materials (Current).Shininess := Next_Number;
                   elsif Key = "d" then
-                     Need_Material (Key);
                      Materials (Current).Opacity := Next_Number;
                   elsif Key = "Tr" then
-                     Need_Material (Key);
                      Materials (Current).Opacity := 1.0 - Next_Number;
                   elsif Key = "Ni" then
-                     Need_Material (Key);
                      Materials (Current).IOR := Next_Number;
-                  elsif Key = "map_Kd" then
-                     Need_Material (Key);
-                     --  Options (-bm 1, -s 1 1 1, ...) come first: the file
-                     --  name is the last token.
+                  else
+                     --  map_Kd: options (-bm 1, -s 1 1 1, ...) come first,
+                     --  the file name is the last token.
                      declare
                         First, Last : Natural;
                      begin
@@ -544,10 +572,10 @@ package body M_Dart.Mesh_Files is
                      Materials (Current).Diffuse_Map :=
                        To_Unbounded_String (Resolve (Folder, Text (F .. L)));
                   end if;
-                  --  Other statements (illum, Ka, map_Bump, ...) are
-                  --  skipped.
-               end;
-            end if;
+               end if;
+               --  Other statements (illum, Ka, map_Bump, ...) are
+               --  skipped.
+            end;
          end loop;
       end Parse;
    begin
@@ -586,6 +614,31 @@ package body M_Dart.Mesh_Files is
       Data      : in out Mesh_Data;
       Materials : in out Material_Vectors.Vector);
    --  Read the OBJ file Path into the empty Data and Materials.
+
+   procedure Per_Vertex
+     (Into    : in out Float_Vectors.Vector;
+      Entries : Integer_Vectors.Vector;
+      From    : Float_Vectors.Vector;
+      Size    : Positive);
+   --  Append to Into, for each mesh vertex, the Size numbers of its entry
+   --  in From (entry E: From (Size * E .. Size * E + Size - 1)), zeros for
+   --  the entry -1 (none): the uvs or normals of the vertices.
+
+   procedure Per_Vertex
+     (Into    : in out Float_Vectors.Vector;
+      Entries : Integer_Vectors.Vector;
+      From    : Float_Vectors.Vector;
+      Size    : Positive) is
+   begin
+      Into.Reserve_Capacity
+        (Ada.Containers.Count_Type (Size) * Entries.Length);
+      for E of Entries loop
+         for C in 0 .. Size - 1 loop
+            Into.Append
+              (if E < 0 then 0.0 else Float_Vectors.Element (From, Size * E + C));
+         end loop;
+      end loop;
+   end Per_Vertex;
 
    procedure Load_OBJ
      (Path      : String;
@@ -827,56 +880,37 @@ package body M_Dart.Mesh_Files is
             end loop;
          end Material_Libraries;
       begin
-         while Pos <= Text'Last loop
-            Line := Line + 1;
-            Next_Line (Text, Pos, Cursor);
-            Next_Token (Text, Cursor, F, L);
-            if L >= F then
-               declare
-                  Key : String renames Text (F .. L);
-               begin
-                  if Key = "v" then
-                     Read_Coordinates (Positions, 3, 3);
-                  elsif Key = "f" then
-                     Read_Face;
-                  elsif Key = "vn" then
-                     Read_Coordinates (Normals, 3, 3);
-                  elsif Key = "vt" then
-                     Read_Coordinates (Texture, 1, 2);
-                  elsif Key = "usemtl" then
-                     Use_Material;
-                  elsif Key = "mtllib" then
-                     Material_Libraries;
-                  end if;
-                  --  o, g, s, l, p and the rest are skipped.
-               end;
-            end if;
+         while Next_Keyword (Text, Pos, Line, Cursor, F, L) loop
+            declare
+               Key : String renames Text (F .. L);
+            begin
+               if Key = "v" then
+                  Read_Coordinates (Positions, 3, 3);
+               elsif Key = "f" then
+                  Read_Face;
+               elsif Key = "vn" then
+                  Read_Coordinates (Normals, 3, 3);
+               elsif Key = "vt" then
+                  Read_Coordinates (Texture, 1, 2);
+               elsif Key = "usemtl" then
+                  Use_Material;
+               elsif Key = "mtllib" then
+                  Material_Libraries;
+               end if;
+               --  o, g, s, l, p and the rest are skipped.
+            end;
          end loop;
       end Parse;
    begin
       Read_Mapped (Path, Parse'Access);
       Free (Table);
       if Any_Texture then
-         Data.UVs.Reserve_Capacity (2 * Vertex_Texture.Length);
-         for T of Vertex_Texture loop
-            for C in 0 .. 1 loop
-               Data.UVs.Append
-                 (if T < 0 then 0.0
-                  else Float_Vectors.Element (Texture, 2 * T + C));
-            end loop;
-         end loop;
+         Per_Vertex (Data.UVs, Vertex_Texture, Texture, 2);
       end if;
       if Any_Normal then
          --  A vertex without a normal gets a zero one, which the mesh
          --  replaces by the area-weighted normal of its faces.
-         Data.Normals.Reserve_Capacity (3 * Vertex_Normal.Length);
-         for N of Vertex_Normal loop
-            for C in 0 .. 2 loop
-               Data.Normals.Append
-                 (if N < 0 then 0.0
-                  else Float_Vectors.Element (Normals, 3 * N + C));
-            end loop;
-         end loop;
+         Per_Vertex (Data.Normals, Vertex_Normal, Normals, 3);
       end if;
       if not Any_Slot then
          Data.Slots.Clear;
@@ -1385,22 +1419,17 @@ package body M_Dart.Mesh_Files is
             Fail_Header ("not a PLY file (the first line is not 'ply')");
          end if;
          loop
-            if Pos > Text'Last then
+            if not Next_Keyword (Text, Pos, Line, Cursor, F, L) then
                Fail_Header ("no 'end_header' line");
             end if;
-            Line := Line + 1;
-            Next_Line (Text, Pos, Cursor);
-            Next_Token (Text, Cursor, F, L);
-            if L >= F then
-               exit when Text (F .. L) = "end_header";
-               if (for some C of Text (F .. L) =>
-                     Character'Pos (C) not in 32 .. 126)
-               then
-                  Fail_Header ("no 'end_header' line");
-               end if;
-               Has_Format := Has_Format or else Text (F .. L) = "format";
-               Read_Header_Line;
+            exit when Text (F .. L) = "end_header";
+            if (for some C of Text (F .. L) =>
+                  Character'Pos (C) not in 32 .. 126)
+            then
+               Fail_Header ("no 'end_header' line");
             end if;
+            Has_Format := Has_Format or else Text (F .. L) = "format";
+            Read_Header_Line;
          end loop;
          if not Has_Format then
             Fail_Header ("no 'format' line");

@@ -57,6 +57,22 @@ package body M_Dart.Scene_Files.Parsing.Looks is
    -- Textures --
    --------------
 
+   function Without (List, Word : String) return String is
+      Result : Unbounded_String;
+
+      procedure Keep (Candidate : String) is
+      begin
+         if Candidate /= Word then
+            Append (Result, (if Length (Result) = 0 then "" else " ")
+                    & Candidate);
+         end if;
+      end Keep;
+   begin
+      For_Each_Word (List, Keep'Access);
+      return To_String (Result);
+   end Without;
+   --  The names of List other than Word.
+
    function Texture (P : in out Parser) return RGB_Color is
       Entered  : constant Boolean := Enter_Level (P);
       pragma Unreferenced (Entered);
@@ -76,10 +92,59 @@ package body M_Dart.Scene_Files.Parsing.Looks is
          elsif What = "wood" then "color1 color2 scale rings turbulence"
          elsif What = "granite" then "color1 color2 scale"
          else "from to direction");
+      --  Only the checker2d's 'scale' is its own (a pair): the others'
+      --  is the transformation of the pattern.
       File_At  : Natural := 0;
       Path     : Unbounded_String;
       SRGB     : Boolean := True;
       Result   : RGB_Color;
+
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name in "even" | "color1" | "from" then
+            First := Color (P, Name);
+         elsif Name in "odd" | "color2" | "to" then
+            Second := Color (P, Name);
+         elsif Name = "size" or else Name = "rings" then
+            Ignore (Positive_Number (P, Name));
+         elsif Name = "turbulence" then
+            Ignore (Non_Negative (P, Name));
+         elsif Name = "octaves" then
+            Ignore (Whole_Number (P, Name, 1.0, 16.0));
+         elsif Name = "scale" then
+            declare
+               Start : constant Positive := P.Pos;
+               S     : constant Value := Pair (P, Name);
+            begin
+               if S.X <= 0.0 or else S.Y <= 0.0 then
+                  Fail (P, Start, "the checker2d 'scale' must be "
+                        & "positive, not " & Image (S));
+               end if;
+            end;
+         elsif Name = "direction" then
+            Ignore (Nonzero_Vector (P, Name));
+         elsif Name = "file" then
+            File_At := P.Pos;
+            Path := To_Unbounded_String
+              (Path_Of (P, P.Pos, String_Value (P, Name)));
+         elsif Name = "mapping" then
+            Ignore (Choice (P, "mapping",
+                            "uv planar spherical cylindrical box"));
+         elsif Name = "filter" then
+            Ignore (Choice (P, "texture filter", "bilinear nearest"));
+         else
+            SRGB := Boolean_Value (P, Name);
+         end if;
+      end Own;
+
+      function Other (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+        (Name not in "skew" | "matrix"
+         and then Shapes.Transform_Parameter (P, Name, Name_At, Pattern));
+      --  translate, scale and rotate place the pattern.
+
+      procedure Read is new Parameters (Own, Other);
    begin
       if not Contains_Word (Texture_Kinds, What) then
          Fail (P, Opened, "unknown texture kind '" & What & "'"
@@ -87,89 +152,9 @@ package body M_Dart.Scene_Files.Parsing.Looks is
       end if;
       First := White;
       Second := Black;
-      while Block_Continues (P, Opened, What & " texture") loop
-         declare
-            Name_At : constant Positive := P.Pos;
-            Name    : constant String :=
-              Parameter_Name (P, What & " texture");
-         begin
-            if Contains_Word (Valid, Name)
-              and then not (Name = "scale" and then What /= "checker2d")
-            then
-               Once (P, Seen, Name, Name_At);
-               if Name in "even" | "color1" | "from" then
-                  First := Color (P, Name);
-               elsif Name in "odd" | "color2" | "to" then
-                  Second := Color (P, Name);
-               elsif Name = "size" or else Name = "rings" then
-                  declare
-                     Ignored : constant LARGE_FLOAT :=
-                       Positive_Number (P, Name);
-                  begin
-                     null;
-                  end;
-               elsif Name = "turbulence" then
-                  declare
-                     Ignored : constant LARGE_FLOAT := Non_Negative (P, Name);
-                  begin
-                     null;
-                  end;
-               elsif Name = "octaves" then
-                  declare
-                     Ignored : constant LARGE_FLOAT :=
-                       Whole_Number (P, Name, 1.0, 16.0);
-                  begin
-                     null;
-                  end;
-               elsif Name = "scale" then
-                  declare
-                     Start : constant Positive := P.Pos;
-                     S     : constant Value := Pair (P, Name);
-                  begin
-                     if S.X <= 0.0 or else S.Y <= 0.0 then
-                        Fail (P, Start, "the checker2d 'scale' must be "
-                              & "positive, not " & Image (S));
-                     end if;
-                  end;
-               elsif Name = "direction" then
-                  declare
-                     Ignored : constant Vector3D :=
-                       Nonzero_Vector (P, Name);
-                  begin
-                     null;
-                  end;
-               elsif Name = "file" then
-                  File_At := P.Pos;
-                  Path := To_Unbounded_String
-                    (Path_Of (P, P.Pos, String_Value (P, Name)));
-               elsif Name = "mapping" then
-                  declare
-                     Ignored : constant String :=
-                       Choice (P, "mapping",
-                               "uv planar spherical cylindrical box");
-                  begin
-                     null;
-                  end;
-               elsif Name = "filter" then
-                  declare
-                     Ignored : constant String :=
-                       Choice (P, "texture filter", "bilinear nearest");
-                  begin
-                     null;
-                  end;
-               else
-                  SRGB := Boolean_Value (P, Name);
-               end if;
-            elsif Name in "skew" | "matrix"
-              or else not Shapes.Transform_Parameter (P, Name, Name_At,
-                                                      Pattern)
-            then
-               Unknown_Parameter (P, Name_At, "a " & What & " texture",
-                                  Valid & " translate scale rotate");
-            end if;
-         end;
-      end loop;
-      Advance (P);
+      Read (P, Opened, What & " texture", "a " & What & " texture",
+            (if What = "checker2d" then Valid else Without (Valid, "scale")),
+            Seen, Listed => Valid & " translate scale rotate");
       if What = "image" then
          if File_At = 0 then
             Fail (P, Opened, "the image texture needs a 'file'");
@@ -216,21 +201,10 @@ package body M_Dart.Scene_Files.Parsing.Looks is
    end Texture;
 
    procedure Texture_Statement (P : in out Parser) is
-      Name_At : Positive;
+      Name_At : constant Positive := New_Name (P);
    begin
-      Advance (P);
-      Name_At := P.Pos;
-      Check_New_Name (P, Name_At);
-      Advance (P);
-      if Kind (P) /= Identifier
-        or else not Contains_Word (Texture_Kinds, Current_Text (P))
-      then
-         Fail_Here (P, "expected a texture kind after 'texture "
-                    & Text (P, Name_At) & "', got " & Describe (P, P.Pos)
-                    & (if Kind (P) = Identifier
-                       then Suggestion (Current_Text (P), Texture_Kinds)
-                       else ""));
-      end if;
+      Expect_Kind (P, Texture_Kinds, "a texture kind after 'texture "
+                   & Text (P, Name_At) & "'");
       declare
          C : constant RGB_Color := Texture (P);
       begin
@@ -265,128 +239,105 @@ package body M_Dart.Scene_Files.Parsing.Looks is
            when Plastic    => "color roughness ior",
            when Emissive   => "color strength two_sided")
         & " bump bump_scale normal_map";
+
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "color" then
+            M.Color := Color (P, Name);
+         elsif Name = "specular_color" then
+            M.Specular_Color := Color (P, Name);
+         elsif Name = "reflection_color" then
+            M.Reflection_Color := Color (P, Name);
+         elsif Name = "absorption" then
+            M.Absorption := Plain_Color (P, Name);
+         elsif Name = "diffuse" then
+            M.Diffuse := Non_Negative (P, Name);
+         elsif Name = "ambient" then
+            M.Ambient := Non_Negative (P, Name);
+         elsif Name = "specular" then
+            M.Specular := Non_Negative (P, Name);
+         elsif Name = "exponent" then
+            M.Exponent := Non_Negative (P, Name);
+         elsif Name = "reflection" then
+            M.Reflection := Non_Negative (P, Name);
+         elsif Name = "ior" then
+            M.IOR := Positive_Number (P, Name);
+         elsif Name = "roughness" then
+            declare
+               Start : constant Positive := P.Pos;
+            begin
+               M.Roughness := Number (P, Name);
+               if M.Roughness < 0.0 or else M.Roughness > 1.0 then
+                  Fail (P, Start, "'roughness' must be from 0 to 1, not "
+                        & Image (M.Roughness));
+               end if;
+            end;
+         elsif Name = "strength" then
+            M.Strength := Non_Negative (P, Name);
+         elsif Name = "two_sided" then
+            M.Two_Sided := Boolean_Value (P, Name);
+         elsif Name = "bump" then
+            declare
+               Bump_At : constant Positive := P.Pos;
+            begin
+               if Kind (P) /= Identifier
+                 or else (not (P.Symbols.Contains (Current_Text (P))
+                               and then P.Symbols.Element
+                                          (Current_Text (P)).Kind
+                                        = Texture_Symbol)
+                          and then not (Contains_Word (Texture_Kinds,
+                                                       Current_Text (P))
+                                        and then Peek_Kind (P)
+                                                 = Left_Brace))
+               then
+                  Fail_Here (P, "expected a texture (its name or an "
+                             & "inline texture) after 'bump', got "
+                             & Describe (P, P.Pos)
+                             & (if Kind (P) = Identifier
+                                then Suggestion
+                                  (Current_Text (P),
+                                   Names_Of (P, Texture_Symbol))
+                                else ""));
+               end if;
+               Ignore (Color (P, Name));
+               Warn (P, Bump_At, "bump maps are not rendered yet");
+            end;
+         elsif Name = "bump_scale" then
+            Ignore (Number (P, Name));
+         else
+            pragma Assert (Name = "normal_map");
+            declare
+               File_At : constant Positive := P.Pos;
+               Path    : constant String :=
+                 Path_Of (P, P.Pos, String_Value (P, Name));
+            begin
+               if not File_Exists (Path) then
+                  Fail (P, File_At, "normal map file '" & Path
+                        & "' not found");
+               end if;
+               Warn (P, File_At, "normal maps are not rendered yet");
+            end;
+         end if;
+      end Own;
+
+      procedure Read is new Parameters (Own);
    begin
-      while Block_Continues (P, Opened, What & " material") loop
-         declare
-            Name_At : constant Positive := P.Pos;
-            Name    : constant String :=
-              Parameter_Name (P, What & " material");
-         begin
-            if not Contains_Word (Valid, Name) then
-               Unknown_Parameter (P, Name_At, "a " & What & " material",
-                                  Valid);
-            end if;
-            Once (P, Seen, Name, Name_At);
-            if Name = "color" then
-               M.Color := Color (P, Name);
-            elsif Name = "specular_color" then
-               M.Specular_Color := Color (P, Name);
-            elsif Name = "reflection_color" then
-               M.Reflection_Color := Color (P, Name);
-            elsif Name = "absorption" then
-               M.Absorption := Plain_Color (P, Name);
-            elsif Name = "diffuse" then
-               M.Diffuse := Non_Negative (P, Name);
-            elsif Name = "ambient" then
-               M.Ambient := Non_Negative (P, Name);
-            elsif Name = "specular" then
-               M.Specular := Non_Negative (P, Name);
-            elsif Name = "exponent" then
-               M.Exponent := Non_Negative (P, Name);
-            elsif Name = "reflection" then
-               M.Reflection := Non_Negative (P, Name);
-            elsif Name = "ior" then
-               M.IOR := Positive_Number (P, Name);
-            elsif Name = "roughness" then
-               declare
-                  Start : constant Positive := P.Pos;
-               begin
-                  M.Roughness := Number (P, Name);
-                  if M.Roughness < 0.0 or else M.Roughness > 1.0 then
-                     Fail (P, Start, "'roughness' must be from 0 to 1, not "
-                           & Image (M.Roughness));
-                  end if;
-               end;
-            elsif Name = "strength" then
-               M.Strength := Non_Negative (P, Name);
-            elsif Name = "two_sided" then
-               M.Two_Sided := Boolean_Value (P, Name);
-            elsif Name = "bump" then
-               declare
-                  Bump_At : constant Positive := P.Pos;
-                  Ignored : RGB_Color;
-               begin
-                  if Kind (P) /= Identifier
-                    or else (not (P.Symbols.Contains (Current_Text (P))
-                                  and then P.Symbols.Element
-                                             (Current_Text (P)).Kind
-                                           = Texture_Symbol)
-                             and then not (Contains_Word (Texture_Kinds,
-                                                          Current_Text (P))
-                                           and then Peek_Kind (P)
-                                                    = Left_Brace))
-                  then
-                     Fail_Here (P, "expected a texture (its name or an "
-                                & "inline texture) after 'bump', got "
-                                & Describe (P, P.Pos)
-                                & (if Kind (P) = Identifier
-                                   then Suggestion
-                                     (Current_Text (P),
-                                      Names_Of (P, Texture_Symbol))
-                                   else ""));
-                  end if;
-                  Ignored := Color (P, Name);
-                  Warn (P, Bump_At, "bump maps are not rendered yet");
-               end;
-            elsif Name = "bump_scale" then
-               declare
-                  Ignored : constant LARGE_FLOAT := Number (P, Name);
-               begin
-                  null;
-               end;
-            else
-               pragma Assert (Name = "normal_map");
-               declare
-                  File_At : constant Positive := P.Pos;
-                  Path    : constant String :=
-                    Path_Of (P, P.Pos, String_Value (P, Name));
-               begin
-                  if not File_Exists (Path) then
-                     Fail (P, File_At, "normal map file '" & Path
-                           & "' not found");
-                  end if;
-                  Warn (P, File_At, "normal maps are not rendered yet");
-               end;
-            end if;
-         end;
-      end loop;
-      Advance (P);
+      Read (P, Opened, What & " material", "a " & What & " material", Valid,
+            Seen);
       return M;
    end Material_Block;
 
    procedure Expect_Material_Kind (P : Parser; Context : String) is
    begin
-      if Kind (P) /= Identifier
-        or else not Contains_Word (Material_Kinds, Current_Text (P))
-      then
-         Fail_Here (P, "expected a material kind " & Context & ", got "
-                    & Describe (P, P.Pos)
-                    & (if Kind (P) = Identifier
-                       then Suggestion (Current_Text (P), Material_Kinds)
-                       else "")
-                    & "; the kinds are "
-                    & "matte, phong, reflective, mirror, glossy, glass, "
-                    & "metal, plastic and emissive");
-      end if;
+      Expect_Kind (P, Material_Kinds, "a material kind " & Context,
+                   Hint => "; the kinds are matte, phong, reflective, "
+                   & "mirror, glossy, glass, metal, plastic and emissive");
    end Expect_Material_Kind;
 
    procedure Material_Statement (P : in out Parser) is
-      Name_At : Positive;
+      Name_At : constant Positive := New_Name (P);
    begin
-      Advance (P);
-      Name_At := P.Pos;
-      Check_New_Name (P, Name_At);
-      Advance (P);
       Expect_Material_Kind (P, "after 'material " & Text (P, Name_At) & "'");
       declare
          M  : constant Materials.Material := Material_Block (P);
@@ -464,65 +415,61 @@ package body M_Dart.Scene_Files.Parsing.Looks is
             else "color intensity occlusion samples distance");
          Opened : Positive;
          Angle_At, Falloff_At, Target_At : Natural := 0;
+
+         procedure Own (P : in out Parser; Name : String; Name_At : Positive)
+         is
+            pragma Unreferenced (Name_At);
+         begin
+            if Name = "position" then
+               Target_At := P.Pos;
+               L.Position := Point (P, Name);
+            elsif Name = "direction" then
+               L.Direction := Normalize (Nonzero_Vector (P, Name));
+            elsif Name = "color" then
+               L.Color := Plain_Color (P, Name);
+            elsif Name = "intensity" then
+               L.Intensity := Non_Negative (P, Name);
+            elsif Name = "falloff" then
+               L.Falloff := Falloff_Kind'Value
+                 (Choice (P, "falloff", "quadratic none"));
+            elsif Name = "target" then
+               Target_At := P.Pos;
+               L.Target := Point (P, Name);
+            elsif Name = "angle" then
+               Angle_At := P.Pos;
+               L.Angle := Positive_Number (P, Name);
+               if L.Angle > 180.0 then
+                  Fail (P, Angle_At, "'angle' must be at most 180 "
+                        & "degrees, not " & Image (L.Angle));
+               end if;
+            elsif Name = "falloff_angle" then
+               Falloff_At := P.Pos;
+               L.Falloff_Angle := Non_Negative (P, Name);
+            elsif Name = "occlusion" then
+               L.Occlusion := Boolean_Value (P, Name);
+            elsif Name = "samples" then
+               L.Samples := Positive
+                 (Whole_Number (P, Name, 1.0, 65_536.0));
+            else
+               pragma Assert (Name = "distance");
+               if Is_Word (P, "inf") then
+                  Advance (P);
+                  L.Reach := LARGE_FLOAT'Last;
+               else
+                  L.Reach := Positive_Number (P, Name);
+               end if;
+            end if;
+         end Own;
+
+         procedure Read is new Parameters (Own);
       begin
          P.Pos := Kind_At;
          Opened := Block_Open (P, What & " light");
          L.Kind := Light_Kind'Value (What);
          L.Intensity := (if What = "directional" then 1.0
                          elsif What = "ambient" then 0.1 else 10.0);
-         while Block_Continues (P, Opened, What & " light") loop
-            declare
-               Name_At : constant Positive := P.Pos;
-               Name    : constant String :=
-                 Parameter_Name (P, What & " light");
-            begin
-               if not Contains_Word (Valid, Name) then
-                  Unknown_Parameter (P, Name_At, "a " & What & " light",
-                                     Valid);
-               end if;
-               Once (P, Seen, Name, Name_At);
-               if Name = "position" then
-                  Target_At := P.Pos;
-                  L.Position := Point (P, Name);
-               elsif Name = "direction" then
-                  L.Direction := Normalize (Nonzero_Vector (P, Name));
-               elsif Name = "color" then
-                  L.Color := Plain_Color (P, Name);
-               elsif Name = "intensity" then
-                  L.Intensity := Non_Negative (P, Name);
-               elsif Name = "falloff" then
-                  L.Falloff := Falloff_Kind'Value
-                    (Choice (P, "falloff", "quadratic none"));
-               elsif Name = "target" then
-                  Target_At := P.Pos;
-                  L.Target := Point (P, Name);
-               elsif Name = "angle" then
-                  Angle_At := P.Pos;
-                  L.Angle := Positive_Number (P, Name);
-                  if L.Angle > 180.0 then
-                     Fail (P, Angle_At, "'angle' must be at most 180 "
-                           & "degrees, not " & Image (L.Angle));
-                  end if;
-               elsif Name = "falloff_angle" then
-                  Falloff_At := P.Pos;
-                  L.Falloff_Angle := Non_Negative (P, Name);
-               elsif Name = "occlusion" then
-                  L.Occlusion := Boolean_Value (P, Name);
-               elsif Name = "samples" then
-                  L.Samples := Positive
-                    (Whole_Number (P, Name, 1.0, 65_536.0));
-               else
-                  pragma Assert (Name = "distance");
-                  if Is_Word (P, "inf") then
-                     Advance (P);
-                     L.Reach := LARGE_FLOAT'Last;
-                  else
-                     L.Reach := Positive_Number (P, Name);
-                  end if;
-               end if;
-            end;
-         end loop;
-         Advance (P);
+         Read (P, Opened, What & " light", "a " & What & " light", Valid,
+               Seen);
          if What = "spot" then
             if Falloff_At = 0 then
                L.Falloff_Angle := LARGE_FLOAT'Min (L.Falloff_Angle, L.Angle);
@@ -549,65 +496,55 @@ package body M_Dart.Scene_Files.Parsing.Looks is
       Env    : Scenes.Environment_Description;
       Seen   : Seen_Maps.Map;
       Opened : Positive;
+
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
+      begin
+         if (Name = "color" and then Seen.Contains ("image"))
+           or else (Name = "image" and then Seen.Contains ("color"))
+         then
+            Fail (P, Name_At, "the environment has either a 'color' or "
+                  & "an 'image', not both");
+         end if;
+         if Name = "color" then
+            Env.Color := Plain_Color (P, Name);
+         elsif Name = "image" then
+            declare
+               File_At : constant Positive := P.Pos;
+               Path    : constant String :=
+                 Path_Of (P, P.Pos, String_Value (P, Name));
+            begin
+               if not File_Exists (Path) then
+                  Fail (P, File_At, "environment image '" & Path
+                        & "' not found");
+               elsif not Images.Files.Is_Supported_Input (Path) then
+                  Fail (P, File_At, "unknown picture format of '" & Path
+                        & "' (use .hdr, .pfm, .png or .ppm)");
+               end if;
+               Env.Image := To_Unbounded_String (Path);
+               Warn (P, File_At, "environment images are not rendered "
+                     & "yet: the environment is black");
+            end;
+         elsif Name = "intensity" then
+            Env.Intensity := Non_Negative (P, Name);
+         else
+            if not Is_Word (P, "y") then
+               Fail_Here (P, "the environment turns only about the y "
+                          & "axis: write rotate y DEGREES");
+            end if;
+            Advance (P);
+            Env.Rotate_Y := Number (P, "rotate y");
+         end if;
+      end Own;
+
+      procedure Read is new Parameters (Own);
    begin
-      if P.Environment_At = P.Pos then
-         Fail_Here (P, "this environment is in a loop that makes more than "
-                    & "one pass: a scene has at most one environment");
-      elsif P.Environment_At /= 0 then
-         Fail_Here (P, "the scene has an environment already (at "
-                    & Line_Of (P, P.Environment_At, P.Pos) & ")");
-      end if;
+      Check_Only_One (P, P.Environment_At, "this environment is",
+                      "environment", "an environment");
       P.Environment_At := P.Pos;
       Opened := Block_Open (P, "environment");
       Env.Present := True;
-      while Block_Continues (P, Opened, "environment") loop
-         declare
-            Name_At : constant Positive := P.Pos;
-            Name    : constant String := Parameter_Name (P, "environment");
-         begin
-            if not Contains_Word ("color image intensity rotate", Name) then
-               Unknown_Parameter (P, Name_At, "the environment",
-                                  "color image intensity rotate");
-            end if;
-            Once (P, Seen, Name, Name_At);
-            if (Name = "color" and then Seen.Contains ("image"))
-              or else (Name = "image" and then Seen.Contains ("color"))
-            then
-               Fail (P, Name_At, "the environment has either a 'color' or "
-                     & "an 'image', not both");
-            end if;
-            if Name = "color" then
-               Env.Color := Plain_Color (P, Name);
-            elsif Name = "image" then
-               declare
-                  File_At : constant Positive := P.Pos;
-                  Path    : constant String :=
-                    Path_Of (P, P.Pos, String_Value (P, Name));
-               begin
-                  if not File_Exists (Path) then
-                     Fail (P, File_At, "environment image '" & Path
-                           & "' not found");
-                  elsif not Images.Files.Is_Supported_Input (Path) then
-                     Fail (P, File_At, "unknown picture format of '" & Path
-                           & "' (use .hdr, .pfm, .png or .ppm)");
-                  end if;
-                  Env.Image := To_Unbounded_String (Path);
-                  Warn (P, File_At, "environment images are not rendered "
-                        & "yet: the environment is black");
-               end;
-            elsif Name = "intensity" then
-               Env.Intensity := Non_Negative (P, Name);
-            else
-               if not Is_Word (P, "y") then
-                  Fail_Here (P, "the environment turns only about the y "
-                             & "axis: write rotate y DEGREES");
-               end if;
-               Advance (P);
-               Env.Rotate_Y := Number (P, "rotate y");
-            end if;
-         end;
-      end loop;
-      Advance (P);
+      Read (P, Opened, "environment", "the environment",
+            "color image intensity rotate", Seen);
       P.World.Environment := Env;
    end Environment_Statement;
 

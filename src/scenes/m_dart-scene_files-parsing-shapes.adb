@@ -1,3 +1,4 @@
+with Ada.Characters.Handling;
 with Ada.Exceptions;
 with Ada.Numerics.Generic_Elementary_Functions;
 with Ada.Strings.Unbounded;
@@ -155,6 +156,9 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       return True;
    end Transform_Parameter;
 
+   function Point_Image (Q : Point3D) return String is
+     (Image (Value'(3, GetX (Q), GetY (Q), GetZ (Q))));
+
    ------------------------
    -- Common parameters  --
    ------------------------
@@ -198,331 +202,313 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
 
    --  The skeleton every object's block follows: the kind, '{', then
    --  parameters until '}'.  Own (Name, Name_At) reads one of the kind's
-   --  own parameters and returns False for a name that is not one.
+   --  own parameters (one of Valid); the common ones are read here.
 
    generic
       What  : String;
       Valid : String;
       --  The kind's own parameters, separated by spaces.
-      with function Own
-        (P : in out Parser; Name : String; Name_At : Positive)
-         return Boolean;
+      with procedure Own
+        (P : in out Parser; Name : String; Name_At : Positive);
    procedure Read_Block
      (P : in out Parser; C : in out Common; Seen : in out Seen_Maps.Map;
       Opened : out Positive);
 
    procedure Read_Block
      (P : in out Parser; C : in out Common; Seen : in out Seen_Maps.Map;
-      Opened : out Positive) is
+      Opened : out Positive)
+   is
+      function Other (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+      begin
+         if Common_Parameter (P, C, Seen, Name, Name_At) then
+            return True;
+         elsif Is_Object_Kind (Name) then
+            Fail (P, Name_At, Article (What) & " cannot contain objects: use "
+                  & "a group or a union");
+         end if;
+         return False;
+      end Other;
+
+      procedure Read is new Parameters (Own, Other);
    begin
       Opened := Block_Open (P, What);
-      while Block_Continues (P, Opened, What) loop
-         declare
-            Name_At : constant Positive := P.Pos;
-            Name    : constant String := Parameter_Name (P, What);
-         begin
-            if Contains_Word (Valid, Name) then
-               Once (P, Seen, Name, Name_At);
-               if not Own (P, Name, Name_At) then
-                  raise Program_Error;
-               end if;
-            elsif not Common_Parameter (P, C, Seen, Name, Name_At) then
-               if Is_Object_Kind (Name) then
-                  Fail (P, Name_At, Article (What) & " cannot contain "
-                        & "objects: use a group or a union");
-               end if;
-               Unknown_Parameter (P, Name_At, Article (What),
-                                  Valid & " " & Common_Parameters);
-            end if;
-         end;
-      end loop;
-      Advance (P);
+      Read (P, Opened, What, Article (What), Valid, Seen,
+            Listed => Valid & " " & Common_Parameters);
    end Read_Block;
+
+   ----------------------
+   -- Parameter tables --
+   ----------------------
+
+   --  Most shapes take only numbers, points, vectors and flags, each with a
+   --  default: a table of them, one Setting per parameter, is read by one
+   --  loop (Tables.Read) instead of a reader per shape.
+
+   type Reading is
+     (A_Point, A_Vector, A_Nonzero_Vector, A_Number, A_Positive,
+      A_Non_Negative, A_Flag);
+   --  How a parameter's value is read: by Point, Vector, Nonzero_Vector,
+   --  Number, Positive_Number, Non_Negative or Boolean_Value.
+
+   type Setting is record
+      Read     : Reading := A_Number;
+      Vec      : Vector3D := Zero_Vector;
+      --  A_Point (the point Origin + Vec), A_Vector, A_Nonzero_Vector.
+      Num      : LARGE_FLOAT := 0.0;
+      --  A_Number, A_Positive, A_Non_Negative.
+      Flag     : Boolean := False;
+      --  A_Flag.
+      Given_At : Natural := 0;
+      --  The first token of the value given; 0: not given (the default).
+   end record;
+   --  One parameter of a table: how it is read and its value.
+
+   function Point_Setting (Default : Point3D) return Setting is
+     ((Read => A_Point, Vec => To_Vector (Default), others => <>));
+   function Vector_Setting (Read : Reading; Default : Vector3D)
+     return Setting is ((Read => Read, Vec => Default, others => <>))
+     with Pre => Read in A_Vector | A_Nonzero_Vector;
+   function Number_Setting (Read : Reading; Default : LARGE_FLOAT)
+     return Setting is ((Read => Read, Num => Default, others => <>))
+     with Pre => Read in A_Number | A_Positive | A_Non_Negative;
+   function Flag_Setting (Default : Boolean) return Setting is
+     ((Read => A_Flag, Flag => Default, others => <>));
+   --  Settings with their defaults, not given.
+
+   function Point_Of (S : Setting) return Point3D is (To_Point (S.Vec));
+   --  The value of an A_Point.
+
+   function Last_Given (A, B : Setting; Opened : Positive) return Positive is
+     (if Natural'Max (A.Given_At, B.Given_At) = 0 then Opened
+      else Natural'Max (A.Given_At, B.Given_At));
+   --  Where a fault of two parameters together is reported: the value of
+   --  the later one given, else (both defaults) the block's kind.
+
+   generic
+      type Name is (<>);
+      --  The kind's own parameters: the scene language's names in upper
+      --  case (Open for `open`), in the order messages list them.
+      What : String;
+   package Tables is
+      type Table is array (Name) of Setting;
+      procedure Read
+        (P : in out Parser; Values : in out Table; C : in out Common;
+         Opened : out Positive);
+      --  The block of the object What, from its kind through its '}':
+      --  each parameter given is read as its Values entry says, into it;
+      --  the common parameters go to C.  Opened: the kind's token.
+   end Tables;
+
+   package body Tables is
+
+      function Names (From : Name) return String is
+        (Ada.Characters.Handling.To_Lower (Name'Image (From))
+         & (if From = Name'Last then "" else " " & Names (Name'Succ (From))));
+      --  The names of From .. Name'Last, separated by spaces.
+
+      procedure Read
+        (P : in out Parser; Values : in out Table; C : in out Common;
+         Opened : out Positive)
+      is
+         Seen : Seen_Maps.Map;
+
+         procedure Own (P : in out Parser; Param : String; Name_At : Positive)
+         is
+            pragma Unreferenced (Name_At);
+            S : Setting renames Values (Name'Value (Param));
+         begin
+            S.Given_At := P.Pos;
+            case S.Read is
+               when A_Point          => S.Vec := Vector (P, Param);
+               when A_Vector         => S.Vec := Vector (P, Param);
+               when A_Nonzero_Vector => S.Vec := Nonzero_Vector (P, Param);
+               when A_Number         => S.Num := Number (P, Param);
+               when A_Positive       => S.Num := Positive_Number (P, Param);
+               when A_Non_Negative   => S.Num := Non_Negative (P, Param);
+               when A_Flag           => S.Flag := Boolean_Value (P, Param);
+            end case;
+         end Own;
+
+         procedure Read_All is new Read_Block (What, Names (Name'First), Own);
+      begin
+         Read_All (P, C, Seen, Opened);
+      end Read;
+
+   end Tables;
 
    -------------
    -- Shapes  --
    -------------
 
    function Sphere (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Center, Radius);
+      package Table is new Tables (Parameter, "sphere");
+      S      : Table.Table :=
+        [Center => Point_Setting (Origin),
+         Radius => Number_Setting (A_Positive, 1.0)];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Center : Point3D := Origin;
-      Radius : LARGE_FLOAT := 1.0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "center" then
-            Center := Point (P, Name);
-         else
-            Radius := Positive_Number (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("sphere", "center radius", Own);
    begin
-      Read (P, C, Seen, Opened);
+      Table.Read (P, S, C, Opened);
       return Place (Objects.Spheres.Create,
-                    Then_Apply (Translation (To_Vector (Center))
-                                * Scaling (Radius), C.Placement),
+                    Then_Apply (Translation (S (Center).Vec)
+                                * Scaling (S (Radius).Num), C.Placement),
                     C, Always => True);
    end Sphere;
 
    function Box (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Min, Max);
+      package Table is new Tables (Parameter, "box");
+      S      : Table.Table :=
+        [Min => Point_Setting (ConstructPoint3D (-1.0, -1.0, -1.0)),
+         Max => Point_Setting (ConstructPoint3D (1.0, 1.0, 1.0))];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Min    : Point3D := ConstructPoint3D (-1.0, -1.0, -1.0);
-      Max    : Point3D := ConstructPoint3D (1.0, 1.0, 1.0);
-      Value_At : Natural := 0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         Value_At := P.Pos;
-         if Name = "min" then
-            Min := Point (P, Name);
-         else
-            Max := Point (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("box", "min max", Own);
    begin
-      Read (P, C, Seen, Opened);
-      if not (GetX (Min) < GetX (Max) and then GetY (Min) < GetY (Max)
-              and then GetZ (Min) < GetZ (Max))
-      then
-         Fail (P, (if Value_At = 0 then Opened else Value_At),
-               "the box's 'min' " & Image (Value'(3, GetX (Min), GetY (Min),
-                                                  GetZ (Min)))
-               & " must be below its 'max' "
-               & Image (Value'(3, GetX (Max), GetY (Max), GetZ (Max)))
-               & " in every coordinate");
-      end if;
-      return Place (Objects.Boxes.Create (Min, Max), C.Placement, C);
+      Table.Read (P, S, C, Opened);
+      declare
+         Low  : constant Point3D := Point_Of (S (Min));
+         High : constant Point3D := Point_Of (S (Max));
+      begin
+         if not (GetX (Low) < GetX (High) and then GetY (Low) < GetY (High)
+                 and then GetZ (Low) < GetZ (High))
+         then
+            Fail (P, Last_Given (S (Min), S (Max), Opened),
+                  "the box's 'min' " & Point_Image (Low)
+                  & " must be below its 'max' " & Point_Image (High)
+                  & " in every coordinate");
+         end if;
+         return Place (Objects.Boxes.Create (Low, High), C.Placement, C);
+      end;
    end Box;
 
-   function Point_Image (Q : Point3D) return String is
-     (Image (Value'(3, GetX (Q), GetY (Q), GetZ (Q))));
+   procedure Check_Axis
+     (P : Parser; What : String; Base, Top : Setting; Opened : Positive);
+   --  Fail unless the Base and Top of the cylinder or cone What differ.
+
+   procedure Check_Axis
+     (P : Parser; What : String; Base, Top : Setting; Opened : Positive) is
+   begin
+      if not (Distance (Point_Of (Base), Point_Of (Top)) > 0.0) then
+         Fail (P, Last_Given (Base, Top, Opened),
+               "the " & What & "'s 'base' and 'top' are the same point "
+               & Point_Image (Point_Of (Base)));
+      end if;
+   end Check_Axis;
 
    function Cylinder (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Base, Top, Radius, Open);
+      package Table is new Tables (Parameter, "cylinder");
+      S      : Table.Table :=
+        [Base   => Point_Setting (Origin),
+         Top    => Point_Setting (ConstructPoint3D (0.0, 1.0, 0.0)),
+         Radius => Number_Setting (A_Positive, 1.0),
+         Open   => Flag_Setting (False)];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Base   : Point3D := Origin;
-      Top    : Point3D := ConstructPoint3D (0.0, 1.0, 0.0);
-      Radius : LARGE_FLOAT := 1.0;
-      Open   : Boolean := False;
-      End_At : Natural := 0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "base" then
-            End_At := P.Pos;
-            Base := Point (P, Name);
-         elsif Name = "top" then
-            End_At := P.Pos;
-            Top := Point (P, Name);
-         elsif Name = "radius" then
-            Radius := Positive_Number (P, Name);
-         else
-            Open := Boolean_Value (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("cylinder", "base top radius open",
-                                        Own);
    begin
-      Read (P, C, Seen, Opened);
-      if not (Distance (Base, Top) > 0.0) then
-         Fail (P, (if End_At = 0 then Opened else End_At),
-               "the cylinder's 'base' and 'top' are the same point "
-               & Point_Image (Base));
-      end if;
-      return Place (Objects.Cylinders.Create (Base, Top, Radius, Open),
+      Table.Read (P, S, C, Opened);
+      Check_Axis (P, "cylinder", S (Base), S (Top), Opened);
+      return Place (Objects.Cylinders.Create
+                      (Point_Of (S (Base)), Point_Of (S (Top)),
+                       S (Radius).Num, S (Open).Flag),
                     C.Placement, C);
    end Cylinder;
 
    function Cone (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Base, Base_Radius, Top, Top_Radius, Open);
+      package Table is new Tables (Parameter, "cone");
+      S      : Table.Table :=
+        [Base        => Point_Setting (Origin),
+         Base_Radius => Number_Setting (A_Positive, 1.0),
+         Top         => Point_Setting (ConstructPoint3D (0.0, 1.0, 0.0)),
+         Top_Radius  => Number_Setting (A_Non_Negative, 0.0),
+         Open        => Flag_Setting (False)];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Base   : Point3D := Origin;
-      Top    : Point3D := ConstructPoint3D (0.0, 1.0, 0.0);
-      Base_Radius : LARGE_FLOAT := 1.0;
-      Top_Radius  : LARGE_FLOAT := 0.0;
-      Open   : Boolean := False;
-      End_At : Natural := 0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "base" then
-            End_At := P.Pos;
-            Base := Point (P, Name);
-         elsif Name = "top" then
-            End_At := P.Pos;
-            Top := Point (P, Name);
-         elsif Name = "base_radius" then
-            Base_Radius := Positive_Number (P, Name);
-         elsif Name = "top_radius" then
-            Top_Radius := Non_Negative (P, Name);
-         else
-            Open := Boolean_Value (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block
-        ("cone", "base base_radius top top_radius open", Own);
    begin
-      Read (P, C, Seen, Opened);
-      if not (Distance (Base, Top) > 0.0) then
-         Fail (P, (if End_At = 0 then Opened else End_At),
-               "the cone's 'base' and 'top' are the same point "
-               & Point_Image (Base));
-      end if;
-      return Place (Objects.Cones.Create (Base, Base_Radius, Top, Top_Radius,
-                                          Open),
+      Table.Read (P, S, C, Opened);
+      Check_Axis (P, "cone", S (Base), S (Top), Opened);
+      return Place (Objects.Cones.Create
+                      (Point_Of (S (Base)), S (Base_Radius).Num,
+                       Point_Of (S (Top)), S (Top_Radius).Num, S (Open).Flag),
                     C.Placement, C);
    end Cone;
 
    function Torus (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Major, Minor);
+      package Table is new Tables (Parameter, "torus");
+      S      : Table.Table :=
+        [Major => Number_Setting (A_Positive, 1.0),
+         Minor => Number_Setting (A_Positive, 0.25)];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Major  : LARGE_FLOAT := 1.0;
-      Minor  : LARGE_FLOAT := 0.25;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "major" then
-            Major := Positive_Number (P, Name);
-         else
-            Minor := Positive_Number (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("torus", "major minor", Own);
    begin
-      Read (P, C, Seen, Opened);
-      return Place (Objects.Tori.Create (Major, Minor), C.Placement, C);
+      Table.Read (P, S, C, Opened);
+      return Place (Objects.Tori.Create (S (Major).Num, S (Minor).Num),
+                    C.Placement, C);
    end Torus;
 
    function Plane (P : in out Parser) return Objects.Object_Access is
-      C        : Common;
-      Seen     : Seen_Maps.Map;
-      Opened   : Positive;
-      Normal   : Vector3D := ConstructVector3D (0.0, 1.0, 0.0);
-      Offset   : LARGE_FLOAT := 0.0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "normal" then
-            Normal := Nonzero_Vector (P, Name);
-         else
-            Offset := Number (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("plane", "normal distance", Own);
+      type Parameter is (Normal, Distance);
+      package Table is new Tables (Parameter, "plane");
+      S      : Table.Table :=
+        [Normal   => Vector_Setting (A_Nonzero_Vector,
+                                     ConstructVector3D (0.0, 1.0, 0.0)),
+         Distance => Number_Setting (A_Number, 0.0)];
+      C      : Common;
+      Opened : Positive;
    begin
-      Read (P, C, Seen, Opened);
-      return Place (Objects.Planes.Create (Normal, Offset), C.Placement, C);
+      Table.Read (P, S, C, Opened);
+      return Place (Objects.Planes.Create (S (Normal).Vec, S (Distance).Num),
+                    C.Placement, C);
    end Plane;
 
    function Disk (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Center, Normal, Radius, Hole);
+      package Table is new Tables (Parameter, "disk");
+      S      : Table.Table :=
+        [Center => Point_Setting (Origin),
+         Normal => Vector_Setting (A_Nonzero_Vector,
+                                   ConstructVector3D (0.0, 1.0, 0.0)),
+         Radius => Number_Setting (A_Positive, 1.0),
+         Hole   => Number_Setting (A_Non_Negative, 0.0)];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Center : Point3D := Origin;
-      Normal : Vector3D := ConstructVector3D (0.0, 1.0, 0.0);
-      Radius : LARGE_FLOAT := 1.0;
-      Hole   : LARGE_FLOAT := 0.0;
-      Hole_At : Natural := 0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "center" then
-            Center := Point (P, Name);
-         elsif Name = "normal" then
-            Normal := Nonzero_Vector (P, Name);
-         elsif Name = "radius" then
-            Hole_At := (if Hole_At = 0 then P.Pos else Hole_At);
-            Radius := Positive_Number (P, Name);
-         else
-            Hole_At := P.Pos;
-            Hole := Non_Negative (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("disk", "center normal radius hole",
-                                        Own);
    begin
-      Read (P, C, Seen, Opened);
-      if Hole >= Radius then
-         Fail (P, (if Hole_At = 0 then Opened else Hole_At),
-               "the disk's 'hole' (" & Image (Hole) & ") must be smaller "
-               & "than its 'radius' (" & Image (Radius) & ")");
+      Table.Read (P, S, C, Opened);
+      if S (Hole).Num >= S (Radius).Num then
+         Fail (P, (if S (Hole).Given_At /= 0 then S (Hole).Given_At
+                   elsif S (Radius).Given_At /= 0 then S (Radius).Given_At
+                   else Opened),
+               "the disk's 'hole' (" & Image (S (Hole).Num) & ") must be "
+               & "smaller than its 'radius' (" & Image (S (Radius).Num)
+               & ")");
       end if;
-      return Place (Objects.Disks.Create (Center, Normal, Radius, Hole),
+      return Place (Objects.Disks.Create (Point_Of (S (Center)), S (Normal).Vec,
+                                          S (Radius).Num, S (Hole).Num),
                     C.Placement, C);
    end Disk;
 
    function Rectangle (P : in out Parser) return Objects.Object_Access is
+      type Parameter is (Corner, Edge1, Edge2);
+      package Table is new Tables (Parameter, "rectangle");
+      S      : Table.Table :=
+        [Corner => Point_Setting (ConstructPoint3D (-1.0, 0.0, -1.0)),
+         Edge1  => Vector_Setting (A_Vector, ConstructVector3D (0.0, 0.0, 2.0)),
+         Edge2  => Vector_Setting (A_Vector, ConstructVector3D (2.0, 0.0, 0.0))];
       C      : Common;
-      Seen   : Seen_Maps.Map;
       Opened : Positive;
-      Corner : Point3D := ConstructPoint3D (-1.0, 0.0, -1.0);
-      Edge1  : Vector3D := ConstructVector3D (0.0, 0.0, 2.0);
-      Edge2  : Vector3D := ConstructVector3D (2.0, 0.0, 0.0);
-      Edge_At : Natural := 0;
-
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
-         pragma Unreferenced (Name_At);
-      begin
-         if Name = "corner" then
-            Corner := Point (P, Name);
-         elsif Name = "edge1" then
-            Edge_At := P.Pos;
-            Edge1 := Vector (P, Name);
-         else
-            Edge_At := P.Pos;
-            Edge2 := Vector (P, Name);
-         end if;
-         return True;
-      end Own;
-
-      procedure Read is new Read_Block ("rectangle", "corner edge1 edge2",
-                                        Own);
    begin
-      Read (P, C, Seen, Opened);
-      if not (Length_Squared (Edge1 ** Edge2) > 0.0) then
-         Fail (P, (if Edge_At = 0 then Opened else Edge_At),
+      Table.Read (P, S, C, Opened);
+      if not (Length_Squared (S (Edge1).Vec ** S (Edge2).Vec) > 0.0) then
+         Fail (P, Last_Given (S (Edge1), S (Edge2), Opened),
                "the rectangle's 'edge1' and 'edge2' are parallel (or zero):"
                & " it has no area");
       end if;
-      return Place (Objects.Rectangles.Create (Corner, Edge1, Edge2),
+      return Place (Objects.Rectangles.Create
+                      (Point_Of (S (Corner)), S (Edge1).Vec, S (Edge2).Vec),
                     C.Placement, C);
    end Rectangle;
 
@@ -545,8 +531,7 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
 
       procedure Read_Vertices is new List (Vertex);
 
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
          pragma Unreferenced (Name);
       begin
          List_At := Name_At;
@@ -556,7 +541,6 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             Fail (P, Name_At, "a triangle has three 'vertices', not"
                   & Integer'Image (Count));
          end if;
-         return True;
       end Own;
 
       procedure Read is new Read_Block ("triangle", "vertices", Own);
@@ -610,23 +594,26 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
          V.Append (SMALL_FLOAT (X));
       end Store;
 
+      procedure Store (V : in out Float_Vectors.Vector; X : Vector3D;
+                       At_Token : Positive) is
+      begin
+         Store (V, GetX (X), At_Token);
+         Store (V, GetY (X), At_Token);
+         Store (V, GetZ (X), At_Token);
+      end Store;
+      --  The three coordinates of X.
+
       procedure Point_Item (P : in out Parser; Number_Of : Positive) is
          Start : constant Positive := P.Pos;
-         V     : constant Vector3D := Vector (P, "points");
       begin
-         Store (Data.Positions, GetX (V), Start);
-         Store (Data.Positions, GetY (V), Start);
-         Store (Data.Positions, GetZ (V), Start);
+         Store (Data.Positions, Vector (P, "points"), Start);
          Points_Count := Number_Of;
       end Point_Item;
 
       procedure Normal_Item (P : in out Parser; Number_Of : Positive) is
          Start : constant Positive := P.Pos;
-         V     : constant Vector3D := Nonzero_Vector (P, "normals");
       begin
-         Store (Data.Normals, GetX (V), Start);
-         Store (Data.Normals, GetY (V), Start);
-         Store (Data.Normals, GetZ (V), Start);
+         Store (Data.Normals, Nonzero_Vector (P, "normals"), Start);
          Normals_Count := Number_Of;
       end Normal_Item;
 
@@ -668,8 +655,7 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       procedure Read_UVs is new List (UV_Item);
       procedure Read_Faces is new List (Face_Item);
 
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
       begin
          if Name = "file" then
             File_At := P.Pos;
@@ -694,7 +680,6 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
                Read_UVs (P, Name);
             end if;
          end if;
-         return True;
       end Own;
 
       procedure Read is new Read_Block
@@ -833,6 +818,19 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
    -- CSG, groups, instances  --
    -----------------------------
 
+   function Operands_Of (List : Object_Lists.Vector)
+     return Objects.CSG.Object_Array
+   is
+   begin
+      return Operands : Objects.CSG.Object_Array (1 .. Natural (List.Length))
+      do
+         for I in Operands'Range loop
+            Operands (I) := List (I).Object;
+         end loop;
+      end return;
+   end Operands_Of;
+   --  The objects of List, as the operands of a CSG.
+
    function Container (P : in out Parser) return Objects.Object_Access is
       What     : constant String := Current_Text (P);
       C        : Common;
@@ -904,21 +902,14 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             end;
          end if;
       end loop;
-      declare
-         Operands : Objects.CSG.Object_Array (1 .. Natural (Children.Length));
-      begin
-         for I in Operands'Range loop
-            Operands (I) := Children (I).Object;
-         end loop;
-         return Place
-           (Objects.CSG.Create
-              ((if What = "union" then Objects.CSG.Union
-                elsif What = "merge" then Objects.CSG.Merge
-                elsif What = "intersection" then Objects.CSG.Intersection
-                else Objects.CSG.Difference),
-               Operands),
-            C.Placement, C);
-      end;
+      return Place
+        (Objects.CSG.Create
+           ((if What = "union" then Objects.CSG.Union
+             elsif What = "merge" then Objects.CSG.Merge
+             elsif What = "intersection" then Objects.CSG.Intersection
+             else Objects.CSG.Difference),
+            Operands_Of (Children)),
+         C.Placement, C);
    end Container;
 
    function Instance (P : in out Parser) return Objects.Object_Access is
@@ -927,8 +918,7 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       Opened   : Positive;
       Geometry : Objects.Object_Access;
 
-      function Own (P : in out Parser; Name : String; Name_At : Positive)
-        return Boolean is
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
          pragma Unreferenced (Name, Name_At);
          Ref_At : constant Positive := P.Pos;
       begin
@@ -954,7 +944,6 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             Geometry := P.Symbols.Element (Ref).Object;
             Advance (P);
          end;
-         return True;
       end Own;
 
       procedure Read is new Read_Block ("instance", "of", Own);
@@ -1001,43 +990,40 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
          Part      : Component;
          Part_Seen : Seen_Maps.Map;
          Inner     : constant Positive := Block_Open (P, What);
-         Valid     : constant String :=
-           (if Ball then "center radius strength"
-            else "base top radius strength");
+
+         procedure Own (P : in out Parser; Name : String; Name_At : Positive)
+         is
+            pragma Unreferenced (Name_At);
+         begin
+            if Name = "center" or else Name = "base" then
+               Part.Base := Point (P, Name);
+            elsif Name = "top" then
+               Part.Top := Point (P, Name);
+            elsif Name = "radius" then
+               Part.Radius := Positive_Number (P, Name);
+            else
+               declare
+                  Start : constant Positive := P.Pos;
+               begin
+                  Part.Strength := Number (P, Name);
+                  if Part.Strength = 0.0 then
+                     Fail (P, Start, "a blob component's 'strength' must "
+                           & "not be 0");
+                  end if;
+               end;
+            end if;
+         end Own;
+
+         procedure Read is new Parameters (Own);
       begin
          Part.Is_Ball := Ball;
          Part.At_Token := Inner;
          Part.Top := (if Ball then Origin
                       else ConstructPoint3D (0.0, 1.0, 0.0));
-         while Block_Continues (P, Inner, What) loop
-            declare
-               Name_At : constant Positive := P.Pos;
-               Name    : constant String := Parameter_Name (P, What);
-            begin
-               if not Contains_Word (Valid, Name) then
-                  Unknown_Parameter (P, Name_At, "a blob's " & What, Valid);
-               end if;
-               Once (P, Part_Seen, Name, Name_At);
-               if Name = "center" or else Name = "base" then
-                  Part.Base := Point (P, Name);
-               elsif Name = "top" then
-                  Part.Top := Point (P, Name);
-               elsif Name = "radius" then
-                  Part.Radius := Positive_Number (P, Name);
-               else
-                  declare
-                     Start : constant Positive := P.Pos;
-                  begin
-                     Part.Strength := Number (P, Name);
-                     if Part.Strength = 0.0 then
-                        Fail (P, Start, "a blob component's 'strength' must "
-                              & "not be 0");
-                     end if;
-                  end;
-               end if;
-            end;
-         end loop;
-         Advance (P);
+         Read (P, Inner, What, "a blob's " & What,
+               (if Ball then "center radius strength"
+                else "base top radius strength"),
+               Part_Seen);
          if Ball then
             Part.Top := Part.Base;
          elsif not (Distance (Part.Base, Part.Top) > 0.0) then
@@ -1047,27 +1033,29 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
          Parts.Append (Part);
       end Read_Component;
 
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
+         pragma Unreferenced (Name_At);
+      begin
+         Threshold_At := P.Pos;
+         Threshold := Positive_Number (P, Name);
+      end Own;
+      --  The blob's own parameter: threshold.
+
+      function Other (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+      begin
+         if Name = "ball" or else Name = "capsule" then
+            P.Pos := Name_At;
+            Read_Component (Name = "ball");
+            return True;
+         end if;
+         return Common_Parameter (P, C, Seen, Name, Name_At);
+      end Other;
+
+      procedure Read is new Parameters (Own, Other);
    begin
-      while Block_Continues (P, Opened, "blob") loop
-         declare
-            Name_At : constant Positive := P.Pos;
-            Name    : constant String := Parameter_Name (P, "blob");
-         begin
-            if Name = "ball" or else Name = "capsule" then
-               P.Pos := Name_At;
-               Read_Component (Name = "ball");
-            elsif Name = "threshold" then
-               Once (P, Seen, Name, Name_At);
-               Threshold_At := P.Pos;
-               Threshold := Positive_Number (P, Name);
-            elsif not Common_Parameter (P, C, Seen, Name, Name_At) then
-               Unknown_Parameter (P, Name_At, "a blob",
-                                  "threshold ball capsule "
-                                  & Common_Parameters);
-            end if;
-         end;
-      end loop;
-      Advance (P);
+      Read (P, Opened, "blob", "a blob", "threshold", Seen,
+            Listed => "threshold ball capsule " & Common_Parameters);
       if Parts.Is_Empty then
          Fail (P, Opened, "the blob needs at least one ball or capsule");
       end if;
@@ -1082,10 +1070,8 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
                    (Objects.Spheres.Create,
                     Translation (To_Vector (Part.Base)) * Scaling (D));
             begin
-               if Part.Is_Ball then
-                  Pieces.Append (Placed_Object'(Ends, Part.At_Token));
-               else
-                  Pieces.Append (Placed_Object'(Ends, Part.At_Token));
+               Pieces.Append (Placed_Object'(Ends, Part.At_Token));
+               if not Part.Is_Ball then
                   Pieces.Append (Placed_Object'
                     (Objects.Instances.Create
                        (Objects.Spheres.Create,
@@ -1110,15 +1096,9 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       if Pieces.Length = 1 then
          return Place (Pieces (1).Object, C.Placement, C);
       end if;
-      declare
-         Operands : Objects.CSG.Object_Array (1 .. Natural (Pieces.Length));
-      begin
-         for I in Operands'Range loop
-            Operands (I) := Pieces (I).Object;
-         end loop;
-         return Place (Objects.CSG.Create (Objects.CSG.Merge, Operands),
-                       C.Placement, C);
-      end;
+      return Place (Objects.CSG.Create (Objects.CSG.Merge,
+                                        Operands_Of (Pieces)),
+                    C.Placement, C);
    end Blob;
 
    ------------
@@ -1167,20 +1147,10 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
    end Object;
 
    procedure Define_Statement (P : in out Parser) is
-      Name_At : Positive;
+      Name_At : constant Positive := New_Name (P);
    begin
-      Advance (P);
-      Name_At := P.Pos;
-      Check_New_Name (P, Name_At);
-      Advance (P);
-      if Kind (P) /= Identifier or else not Is_Object_Kind (Current_Text (P))
-      then
-         Fail_Here (P, "expected an object after 'define "
-                    & Text (P, Name_At) & "', got " & Describe (P, P.Pos)
-                    & (if Kind (P) = Identifier
-                       then Suggestion (Current_Text (P), Object_Kinds)
-                       else ""));
-      end if;
+      Expect_Kind (P, Object_Kinds, "an object after 'define "
+                   & Text (P, Name_At) & "'");
       declare
          Obj : constant Objects.Object_Access := Object (P);
       begin

@@ -10,12 +10,8 @@ package body M_Dart.Scene_Files.Parsing.Statements is
      "let for include " & Top_Level_Statements;
 
    procedure Let_Statement (P : in out Parser) is
-      Name_At : Positive;
+      Name_At : constant Positive := New_Name (P, For_Value => True);
    begin
-      Advance (P);
-      Name_At := P.Pos;
-      Check_New_Name (P, Name_At, For_Value => True);
-      Advance (P);
       Expect (P, Equals, "after 'let " & Text (P, Name_At) & "'");
       declare
          V : constant Value := Expression (P);
@@ -36,10 +32,7 @@ package body M_Dart.Scene_Files.Parsing.Statements is
       Limit    : constant LARGE_FLOAT := 1.0E15;
    begin
       Enter (P);
-      Advance (P);
-      Var_At := P.Pos;
-      Check_New_Name (P, Var_At, For_Value => True);
-      Advance (P);
+      Var_At := New_Name (P, For_Value => True);
       if not Is_Word (P, "in") then
          Fail_Here (P, "expected 'in' after 'for " & Text (P, Var_At)
                     & "', got " & Describe (P, P.Pos));

@@ -399,6 +399,52 @@ package body M_Dart.Scene_Files.Parsing is
             & Suggestion (Name, Valid));
    end Unknown_Parameter;
 
+   function No_Other_Parameter
+     (P : in out Parser; Name : String; Name_At : Positive) return Boolean
+   is
+      pragma Unreferenced (P, Name, Name_At);
+   begin
+      return False;
+   end No_Other_Parameter;
+
+   procedure Parameters
+     (P      : in out Parser;
+      Opened : Positive;
+      What   : String;
+      A_What : String;
+      Valid  : String;
+      Seen   : in out Seen_Maps.Map;
+      Listed : String := "") is
+   begin
+      while Block_Continues (P, Opened, What) loop
+         declare
+            Name_At : constant Positive := P.Pos;
+            Name    : constant String := Parameter_Name (P, What);
+         begin
+            if Contains_Word (Valid, Name) then
+               Once (P, Seen, Name, Name_At);
+               Own (P, Name, Name_At);
+            elsif not Other (P, Name, Name_At) then
+               Unknown_Parameter (P, Name_At, A_What,
+                                  (if Listed = "" then Valid else Listed));
+            end if;
+         end;
+      end loop;
+      Advance (P);
+   end Parameters;
+
+   procedure Check_Only_One
+     (P : Parser; First_At : Natural; This_Is, One, Has : String) is
+   begin
+      if First_At = P.Pos then
+         Fail_Here (P, This_Is & " in a loop that makes more than one pass: "
+                    & "a scene has at most one " & One);
+      elsif First_At /= 0 then
+         Fail_Here (P, "the scene has " & Has & " already (at "
+                    & Line_Of (P, First_At, P.Pos) & ")");
+      end if;
+   end Check_Only_One;
+
    procedure List (P : in out Parser; Name : String) is
       Opened : constant Positive := P.Pos;
       Count  : Natural := 0;
@@ -549,43 +595,35 @@ package body M_Dart.Scene_Files.Parsing is
       return R;
    end Combine;
 
-   function Product (P : in out Parser) return Value;
+   generic
+      with function Operand (P : in out Parser) return Value;
+      First_Operator, Second_Operator : Token_Kind;
+   function Operations (P : in out Parser) return Value;
+   --  One level of binary operators, left-associative: operands joined by
+   --  First_Operator or Second_Operator, combined as they are read.
 
-   function Expression (P : in out Parser) return Value is
-      Left : Value := Product (P);
+   function Operations (P : in out Parser) return Value is
+      Left : Value := Operand (P);
    begin
-      while Kind (P) in Plus | Minus loop
+      while Kind (P) = First_Operator or else Kind (P) = Second_Operator loop
          declare
-            Op : constant Positive := P.Pos;
+            Op    : constant Positive := P.Pos;
+            Right : Value;
          begin
             Advance (P);
-            declare
-               Right : constant Value := Product (P);
-            begin
-               Left := Combine (P, Op, Left, Right);
-            end;
+            Right := Operand (P);
+            Left := Combine (P, Op, Left, Right);
          end;
       end loop;
       return Left;
-   end Expression;
+   end Operations;
 
-   function Product (P : in out Parser) return Value is
-      Left : Value := Term (P);
-   begin
-      while Kind (P) in Star | Slash loop
-         declare
-            Op : constant Positive := P.Pos;
-         begin
-            Advance (P);
-            declare
-               Right : constant Value := Term (P);
-            begin
-               Left := Combine (P, Op, Left, Right);
-            end;
-         end;
-      end loop;
-      return Left;
-   end Product;
+   function Product is new Operations (Term, Star, Slash);
+   --  Terms joined by '*' and '/'.
+   function Sum is new Operations (Product, Plus, Minus);
+   --  Products joined by '+' and '-'.
+
+   function Expression (P : in out Parser) return Value renames Sum;
 
    type Value_Array is array (Positive range <>) of Value;
 
@@ -1054,6 +1092,32 @@ package body M_Dart.Scene_Files.Parsing is
                & Line_Of (P, P.Symbols.Element (Name).Where, Index));
       end if;
    end Check_New_Name;
+
+   function New_Name (P : in out Parser; For_Value : Boolean := False)
+     return Positive
+   is
+      Name_At : Positive;
+   begin
+      Advance (P);
+      Name_At := P.Pos;
+      Check_New_Name (P, Name_At, For_Value);
+      Advance (P);
+      return Name_At;
+   end New_Name;
+
+   procedure Expect_Kind
+     (P : Parser; Kinds : String; Expected : String; Hint : String := "") is
+   begin
+      if Kind (P) /= Identifier
+        or else not Contains_Word (Kinds, Current_Text (P))
+      then
+         Fail_Here (P, "expected " & Expected & ", got " & Describe (P, P.Pos)
+                    & (if Kind (P) = Identifier
+                       then Suggestion (Current_Text (P), Kinds)
+                       else "")
+                    & Hint);
+      end if;
+   end Expect_Kind;
 
    procedure Define (P : in out Parser; Index : Positive; S : Symbol) is
       Name : constant String := Text (P, Index);

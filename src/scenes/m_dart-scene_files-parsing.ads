@@ -221,6 +221,53 @@ private package M_Dart.Scene_Files.Parsing is
    --  "unknown parameter 'x' for What (did you mean 'y'?)": Valid lists
    --  the parameters, separated by spaces.
 
+   function No_Other_Parameter
+     (P : in out Parser; Name : String; Name_At : Positive) return Boolean;
+   --  False: the default for a block that has no parameters beyond its
+   --  Valid ones (see Parameters).
+
+   generic
+      with procedure Own
+        (P : in out Parser; Name : String; Name_At : Positive);
+      --  Read the value of Name, one of the block's Valid parameters,
+      --  already checked to be given once; Name_At is its token.
+      with function Other
+        (P : in out Parser; Name : String; Name_At : Positive)
+         return Boolean is No_Other_Parameter;
+      --  For a Name outside Valid: read its value and return True, or
+      --  return False for an unknown parameter.
+   procedure Parameters
+     (P      : in out Parser;
+      Opened : Positive;
+      What   : String;
+      A_What : String;
+      Valid  : String;
+      Seen   : in out Seen_Maps.Map;
+      Listed : String := "");
+   --  The loop every block of parameters follows: from the current token
+   --  (after the block's '{') through its closing '}', each parameter
+   --  name (Parameter_Name (P, What)) then its value, read by Own or
+   --  Other.  Opened: the token that opened the block, What its name in
+   --  messages ("the What at line 3 is not closed").  A name neither Own
+   --  nor Other reads fails with "unknown parameter 'x' for A_What (did
+   --  you mean 'y'?)", the suggestion taken from Listed ("": Valid).  Seen
+   --  records the parameters given, for the caller's own checks.
+
+   procedure Check_Only_One
+     (P : Parser; First_At : Natural; This_Is, One, Has : String);
+   --  At a statement a scene may have once (settings, camera,
+   --  environment), whose first is at First_At (0: none yet): fail if this
+   --  is not the first ("the scene has Has already (at line 3)"), or if it
+   --  is the first met again by a later pass of a loop ("This_Is in a loop
+   --  that makes more than one pass: a scene has at most one One").
+
+   procedure Ignore (X : LARGE_FLOAT) is null;
+   procedure Ignore (V : Vector3D) is null;
+   procedure Ignore (C : RGB_Color) is null;
+   procedure Ignore (S : String) is null;
+   --  For a value read and checked but not rendered yet, as in
+   --  Ignore (Positive_Number (P, Name)).
+
    generic
       with procedure Item (P : in out Parser; Number : Positive);
    procedure List (P : in out Parser; Name : String);
@@ -296,6 +343,15 @@ private package M_Dart.Scene_Files.Parsing is
    --  not yet defined ("redefinition of 'x': it is already defined at
    --  line 3").  The names of functions are reserved For_Value (a `let` or
    --  `for` name) only: a material may be called `floor`.
+   function New_Name (P : in out Parser; For_Value : Boolean := False)
+     return Positive;
+   --  At the keyword of a statement that defines a name (let, for,
+   --  material, texture, define): consume it and the name, which must be
+   --  new (Check_New_Name), and return the name's token.
+   procedure Expect_Kind
+     (P : Parser; Kinds : String; Expected : String; Hint : String := "");
+   --  Fail unless the current token is one of the names of Kinds:
+   --  "expected Expected, got ... (did you mean 'x'?)Hint".
    procedure Define (P : in out Parser; Index : Positive; S : Symbol);
    --  Check_New_Name, then bind the name at Index to S (S.Where := Index).
    function Mark (P : Parser) return Natural;

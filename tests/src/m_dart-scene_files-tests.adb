@@ -1380,6 +1380,53 @@ package body M_Dart.Scene_Files.Tests is
                     & "1 is not closed");
    end Test_Settings;
 
+   procedure Test_Acceleration (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      W : World;
+   begin
+      --  The default (section 11) is the bounding volume hierarchy.
+      Assert (Load ("").Settings.Acceleration = BVH, "default, no settings");
+      Assert (Load ("settings { samples 2 }").Settings.Acceleration = BVH,
+              "default, settings without the key");
+      Assert (Load ("settings { acceleration grid }").Settings.Acceleration
+              = Grid, "grid");
+      Assert (Load ("settings { acceleration none }").Settings.Acceleration
+              = None, "none");
+      --  Among other keys, which keep their values; no warning (the
+      --  structures are the renderer's, not a feature read and ignored).
+      W := Load ("settings { samples 2 acceleration bvh seed 3 }");
+      Assert (W.Settings.Acceleration = BVH and then W.Settings.Samples = 2,
+              "bvh among other keys");
+      Assert (W.Warnings.Is_Empty, "no warnings: " & Warnings_Of (W));
+      W := Load ("settings { acceleration none  samples 5 }");
+      Assert (W.Settings.Acceleration = None and then W.Settings.Samples = 5,
+              "none before another key");
+      --  Errors; columns counted by hand: "settings { " is 11 characters,
+      --  so the key starts at 12 and its value at 12 + 13 = 25.
+      Expect_Error ("settings { acceleration octree }",
+                    "t.mdart:1:25: error: unknown acceleration 'octree'; "
+                    & "expected one of bvh, grid, none");
+      Expect_Error ("settings { acceleration gird }",
+                    "t.mdart:1:25: error: unknown acceleration 'gird' (did "
+                    & "you mean 'grid'?); expected one of bvh, grid, none");
+      Expect_Error ("settings { acceleration bhv }",
+                    "t.mdart:1:25: error: unknown acceleration 'bhv' (did "
+                    & "you mean 'bvh'?); expected one of bvh, grid, none");
+      Expect_Error ("settings { acceleration 3 }",
+                    "t.mdart:1:25: error: expected acceleration (one of bvh,"
+                    & " grid, none), got the number 3");
+      Expect_Error ("settings { acceleration }",
+                    "t.mdart:1:25: error: expected acceleration (one of bvh,"
+                    & " grid, none), got '}'");
+      --  "grid " ends at 29: the second key is at 30.
+      Expect_Error ("settings { acceleration grid acceleration none }",
+                    "t.mdart:1:30: error: 'acceleration' is given twice "
+                    & "(first at line 1)");
+      Expect_Error ("settings { acceleraton bvh }",
+                    "t.mdart:1:12: error: unknown parameter 'acceleraton' "
+                    & "for the settings (did you mean 'acceleration'?)");
+   end Test_Acceleration;
+
    procedure Test_Camera (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       W : World;
@@ -1940,6 +1987,8 @@ package body M_Dart.Scene_Files.Tests is
       Register_Routine (T, Test_Lights'Access, "lights and their errors");
       Register_Routine (T, Test_Environment'Access, "environment");
       Register_Routine (T, Test_Settings'Access, "settings");
+      Register_Routine (T, Test_Acceleration'Access,
+                        "settings: acceleration");
       Register_Routine (T, Test_Camera'Access, "camera");
       Register_Routine (T, Test_Object_Errors'Access,
                         "object errors, positions and suggestions");
