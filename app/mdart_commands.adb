@@ -10,6 +10,7 @@ with Interfaces.C;
 with GNATCOLL.JSON;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
 with GNATCOLL.Strings;     use GNATCOLL.Strings;
+with M_Dart.Acceleration;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
 with M_Dart.Images;
@@ -373,7 +374,15 @@ package body Mdart_Commands is
       return Triangles;
    end Triangle_Count;
 
-   procedure Accelerate (W : in out M_Dart.Scenes.World) is null;
+   procedure Accelerate (W : in out M_Dart.Scenes.World) is
+      use M_Dart;
+   begin
+      W.Root.Accelerate
+        (case W.Settings.Acceleration is
+            when Scenes.BVH  => Acceleration.BVH,
+            when Scenes.Grid => Acceleration.Grid,
+            when Scenes.None => Acceleration.None);
+   end Accelerate;
    --  Build the acceleration structure of Settings.Acceleration over the
    --  scene (chapter 14).
 

@@ -643,10 +643,14 @@ def main():
                f" (render time from {big['source']})")
     else:
         target("growth: render 10^6 ≤ 2 × render 10^4 (2 threads)", "SKIP", "no render times")
-    if big.get("build_seconds") == 0 and (big.get("load_total") or 0) > 0.05:
+    if big.get("build_seconds") is not None and big["build_seconds"] < 0.001 \
+            and (big.get("load_total") or 0) > 0.05:
+        # No BVH of 10^6 triangles is built in a millisecond: the mesh's
+        # build is counted elsewhere (in the load).
         target("BVH build of 10^6 triangles < 1.0 s (2 threads)", "SKIP",
-               f"mdart reports build_seconds 0 for 10^6 triangles: the BVH build is"
-               f" not timed apart from the load ({big['load_total']:.2f} s)")
+               f"mdart reports build_seconds {big['build_seconds']:.2g} for 10^6"
+               " triangles: the mesh's BVH build is not timed apart from the load"
+               f" ({big['load_total']:.2f} s, which holds it)")
     elif big.get("build_seconds") is not None:
         target("BVH build of 10^6 triangles < 1.0 s (2 threads)",
                "PASS" if big["build_seconds"] < 1.0 else "FAIL",

@@ -41,11 +41,12 @@ package body M_Dart.Integrators.Ray_Cast is
       end if;
       M := Diffuse_Approximation (Given);
       Result := M.Color * Scenes.Ambient_Light (W) * M.Ambient;
-      for L of W.Lights loop
-         if L.Kind /= Lights.Ambient then
+      for Index in 1 .. Natural (W.Lights.Length) loop
+         --  Element, not "for ... of": no shared tampering counter.
+         if W.Lights.Element (Index).Kind /= Lights.Ambient then
             declare
                Incoming  : constant Lights.Incident_Light :=
-                 Lights.Illuminate (L, Hit.Point);
+                 Lights.Illuminate (W.Lights.Element (Index), Hit.Point);
                Cos_Theta : constant LARGE_FLOAT := N * Incoming.Direction;
                Lit       : Boolean :=
                  Cos_Theta > 0.0

@@ -1,13 +1,94 @@
+with Ada.Unchecked_Deallocation;
+with M_Dart.Objects.Instances;
+
 package body M_Dart.Objects.Groups is
+
+   use type Acceleration.Method;
+
+   procedure Drop_Structure (Obj : in out Group);
+   --  Free the structure, if any, and go back to the linear search.
+
+   procedure Drop_Structure (Obj : in out Group) is
+   begin
+      Acceleration.Hierarchies.Clear (Obj.Tree);
+      Acceleration.Grids.Clear (Obj.Cells);
+      Obj.Method := Acceleration.None;
+   end Drop_Structure;
 
    function Create return Group_Access is (new Group);
 
    procedure Add (Obj : in out Group; Child : not null Object_Access) is
       Box : constant Bounding_Box := Child.Bounds;
    begin
+      if Obj.Method /= Acceleration.None then
+         Drop_Structure (Obj);
+      end if;
       Obj.Members.Append (Member'(Child, Box));
       Obj.Box := Union (Obj.Box, Box);
    end Add;
+
+   ----------------
+   -- Accelerate --
+   ----------------
+
+   procedure Accelerate (Obj : in out Group; How : Acceleration.Method) is
+   begin
+      if Obj.Busy then
+         return;
+      end if;
+      Obj.Busy := True;
+      --  The nested groups first: through any chain of instances.
+      for M of Obj.Members loop
+         declare
+            Inner : Object_Access := M.Child;
+         begin
+            while Inner.all in Instances.Instance'Class loop
+               Inner := Instances.Geometry (Instances.Instance'Class
+                                              (Inner.all));
+            end loop;
+            if Inner.all in Group'Class then
+               Group'Class (Inner.all).Accelerate (How);
+            end if;
+         end;
+      end loop;
+      if How = Acceleration.None then
+         Drop_Structure (Obj);
+      elsif Obj.Method /= How then
+         --  (A structure How built before, with no Add since, is kept.)
+         Drop_Structure (Obj);
+         declare
+            type Object_Array_Access is access Acceleration.Object_Array;
+            procedure Free is new Ada.Unchecked_Deallocation
+              (Acceleration.Object_Array, Object_Array_Access);
+            Children : Object_Array_Access :=
+              new Acceleration.Object_Array (1 .. Obj.Length);
+            --  On the heap: a scene may have millions of members.
+         begin
+            for I in Children'Range loop
+               Children (I) := Obj.Members (I).Child;
+            end loop;
+            case How is
+               when Acceleration.BVH =>
+                  Acceleration.Hierarchies.Build (Obj.Tree, Children.all);
+               when Acceleration.Grid =>
+                  Acceleration.Grids.Build (Obj.Cells, Children.all);
+               when Acceleration.None =>
+                  null;
+            end case;
+            Free (Children);
+         end;
+         Obj.Method := How;
+      end if;
+      Obj.Busy := False;
+   exception
+      when others =>
+         Drop_Structure (Obj);
+         Obj.Busy := False;
+         raise;
+   end Accelerate;
+
+   function Acceleration_Method (Obj : Group) return Acceleration.Method is
+     (Obj.Method);
 
    function Length (Obj : Group) return Natural is
      (Natural (Obj.Members.Length));
@@ -23,14 +104,23 @@ package body M_Dart.Objects.Groups is
       Found   : Boolean := False;
       T0, T1  : LARGE_FLOAT;
    begin
-      for M of Obj.Members loop
-         if Bounding_Boxes.Hit (M.Box, R, T_Min, Nearest, T0, T1)
-           and then M.Child.Intersect (R, T_Min, Nearest, Hit)
-         then
-            Nearest := Hit.T;
-            Found := True;
-         end if;
-      end loop;
+      case Obj.Method is
+         when Acceleration.BVH =>
+            Found := Acceleration.Hierarchies.Intersect
+              (Obj.Tree, R, T_Min, T_Max, Hit);
+         when Acceleration.Grid =>
+            Found := Acceleration.Grids.Intersect
+              (Obj.Cells, R, T_Min, T_Max, Hit);
+         when Acceleration.None =>
+            for M of Obj.Members loop
+               if Bounding_Boxes.Hit (M.Box, R, T_Min, Nearest, T0, T1)
+                 and then M.Child.Intersect (R, T_Min, Nearest, Hit)
+               then
+                  Nearest := Hit.T;
+                  Found := True;
+               end if;
+            end loop;
+      end case;
       if Found then
          Set_Object_Properties (Obj, Hit);
       end if;
@@ -45,6 +135,15 @@ package body M_Dart.Objects.Groups is
       if not Obj.Casts_Shadows then
          return False;
       end if;
+      case Obj.Method is
+         when Acceleration.BVH =>
+            return Acceleration.Hierarchies.Occluded
+              (Obj.Tree, R, T_Min, T_Max);
+         when Acceleration.Grid =>
+            return Acceleration.Grids.Occluded (Obj.Cells, R, T_Min, T_Max);
+         when Acceleration.None =>
+            null;
+      end case;
       for M of Obj.Members loop
          if Bounding_Boxes.Hit (M.Box, R, T_Min, T_Max, T0, T1)
            and then M.Child.Occluded (R, T_Min, T_Max)

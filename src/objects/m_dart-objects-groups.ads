@@ -1,11 +1,26 @@
+with M_Dart.Acceleration;
+
 private with Ada.Containers.Vectors;
+private with M_Dart.Acceleration.Hierarchies;
+private with M_Dart.Acceleration.Grids;
 
 --  A group: any number of objects under one name, sharing a transformation
 --  (through an instance) or a material (inherited by children that set
 --  none).  No CSG: every child keeps all its surfaces.  The scene itself is
---  a group.  A ray visits only the children whose bounds it meets; the
---  acceleration structures of chapter 14 replace this linear search for
---  large scenes.
+--  a group.
+--
+--  How a ray finds the children it meets (book chapter 14): at first, and
+--  with Accelerate (None), by testing each child's bounding box in turn
+--  (the linear search); after Accelerate (BVH) through a bounding volume
+--  hierarchy over the children (M_Dart.Acceleration.Hierarchies), after
+--  Accelerate (Grid) through a uniform grid (M_Dart.Acceleration.Grids).
+--  Either gives the same nearest hit as the linear search.
+--
+--  Call Accelerate after the last Add.  An Add after Accelerate drops the
+--  structure (the group goes back to the linear search, so the result is
+--  always right, only slower) until Accelerate is called again.
+--  Accelerate is called once, before rendering starts, never while rays
+--  are traced: the structures are then only read, by any number of tasks.
 
 package M_Dart.Objects.Groups is
 
@@ -16,7 +31,24 @@ package M_Dart.Objects.Groups is
    --  A new, empty group.
 
    procedure Add (Obj : in out Group; Child : not null Object_Access);
-   --  Make Child a member (it is referred to, not copied).
+   --  Make Child a member (it is referred to, not copied).  Drops the
+   --  acceleration structure, if any (see Accelerate).
+
+   procedure Accelerate (Obj : in out Group; How : Acceleration.Method);
+   --  Build the structure How over the members (None: keep the linear
+   --  search, and free any structure built before), after which Intersect
+   --  and Occluded go through it.  Nested groups are accelerated too,
+   --  first and the same way: every member that is a group, or an
+   --  instance (of an instance ...) of a group, so that a group defined
+   --  once and placed many times is accelerated once, as shared as its
+   --  geometry.  A structure already built by How, with no Add since, is
+   --  kept (calling Accelerate again costs only the walk over the nested
+   --  groups).  Not reached: groups inside CSG operands (a group is not
+   --  closed, so it cannot be one).
+
+   function Acceleration_Method (Obj : Group) return Acceleration.Method;
+   --  The structure Intersect and Occluded go through now: None before
+   --  Accelerate and after an Add.
 
    function Length (Obj : Group) return Natural;
    function Child (Obj : Group; Index : Positive) return Object_Access
@@ -25,7 +57,8 @@ package M_Dart.Objects.Groups is
    overriding function Intersect
      (Obj : Group; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       Hit : in out Hit_Record) return Boolean;
-   --  The nearest hit among the children.
+   --  The nearest hit among the children (through the structure built by
+   --  Accelerate, if any).
    overriding function Occluded
      (Obj : Group; R : Ray; T_Min, T_Max : LARGE_FLOAT) return Boolean;
    --  Any child that casts shadows blocks the ray (stops at the first).
@@ -55,6 +88,15 @@ private
    type Group is new Object with record
       Members : Member_Vectors.Vector;
       Box     : Bounding_Box := Empty;
+      Method  : Acceleration.Method := Acceleration.None;
+      --  The structure in use (None: the linear search over Members).
+      Tree    : Acceleration.Hierarchies.Hierarchy;
+      --  Built when Method is BVH, else empty.
+      Cells   : Acceleration.Grids.Grid;
+      --  Built when Method is Grid, else empty.
+      Busy    : Boolean := False;
+      --  Accelerate is at work on this group (guards against a group that
+      --  would contain itself).
    end record;
 
 end M_Dart.Objects.Groups;

@@ -1,10 +1,14 @@
 with Ada.Containers.Generic_Array_Sort;
 with Ada.Unchecked_Deallocation;
 with Interfaces;
+with System.Multiprocessors;
+with M_Dart.Acceleration.Flat_BVH;
 
 package body M_Dart.Objects.Meshes is
 
    use type Interfaces.Unsigned_64;
+
+   package Flat_BVH renames M_Dart.Acceleration.Flat_BVH;
 
    ---------------------------------
    -- The flat data of one mesh   --
@@ -33,36 +37,12 @@ package body M_Dart.Objects.Meshes is
 
    type Material_Array is array (Natural range <>) of Material_Id;
 
-   type BVH_Node is record
-      Min_X, Min_Y, Min_Z : SMALL_FLOAT;
-      Max_X, Max_Y, Max_Z : SMALL_FLOAT;
-      --  The box: exact, since it is made of the float vertex coordinates.
-      Offset              : Integer_32;
-      --  A leaf: its first triangle; an interior node: its second child
-      --  (the first is the next node, the depth-first order).
-      Count               : Integer_16;
-      --  A leaf: its number of triangles (1 .. Max_Leaf); an interior
-      --  node: 0.
-      Axis                : Integer_16;
-      --  An interior node: the axis it was split on (0 .. 2); the first
-      --  child holds the smaller centroids along it.
-   end record;
+   subtype Node_Array is Flat_BVH.Node_Array;
+   --  The BVH: 32-byte nodes (M_Dart.Acceleration.Flat_BVH).
 
-   for BVH_Node use record
-      Min_X  at  0 range 0 .. 31;
-      Min_Y  at  4 range 0 .. 31;
-      Min_Z  at  8 range 0 .. 31;
-      Max_X  at 12 range 0 .. 31;
-      Max_Y  at 16 range 0 .. 31;
-      Max_Z  at 20 range 0 .. 31;
-      Offset at 24 range 0 .. 31;
-      Count  at 28 range 0 .. 15;
-      Axis   at 30 range 0 .. 15;
-   end record;
-   for BVH_Node'Size use 256;
-   --  32 bytes: two nodes to a cache line.
-
-   type Node_Array is array (Natural range <>) of BVH_Node;
+   pragma Compile_Time_Error
+     (Stack_Size /= Flat_BVH.Stack_Size or else Max_Leaf > 64,
+      "the mesh's BVH limits must be those of Flat_BVH");
 
    type Mesh_State
      (Last_Vertex, Last_Normal, Last_UV, Last_Triangle, Last_Node : Integer)
@@ -82,11 +62,6 @@ package body M_Dart.Objects.Meshes is
       Box       : Bounding_Box;
       Closed    : Boolean;
    end record;
-
-   Robust_Far : constant LARGE_FLOAT := 1.0 + 4.0 * LARGE_FLOAT'Model_Epsilon;
-   --  The far end of a slab interval is widened by this factor, so that
-   --  rounding never culls a box a triangle on its face is hit in (pbrt's
-   --  1 + 2 gamma (3)).
 
    function To_Point (F : Float3) return Point3D is
      (ConstructPoint3D
@@ -148,7 +123,7 @@ package body M_Dart.Objects.Meshes is
    type Corners_Array_Access is access Corners_Array;
    type Natural_Array is array (Natural range <>) of Natural;
    type Natural_Array_Access is access Natural_Array;
-   type Node_Array_Access is access Node_Array;
+   type Node_Array_Access is access Flat_BVH.Node_Array;
    type Key_Array is array (Natural range <>) of Interfaces.Unsigned_64;
    type Key_Array_Access is access Key_Array;
 
@@ -194,16 +169,6 @@ package body M_Dart.Objects.Meshes is
       Free (Scratch);
    end Radix_Sort;
 
-   type Box3 is record
-      Lo, Hi : Float3;
-   end record;
-   --  A box of float coordinates (exact for float vertices).
-
-
-   Empty_Box3 : constant Box3 :=
-     (Lo => (SMALL_FLOAT'Last, SMALL_FLOAT'Last, SMALL_FLOAT'Last),
-      Hi => (SMALL_FLOAT'First, SMALL_FLOAT'First, SMALL_FLOAT'First));
-
    procedure Free is new Ada.Unchecked_Deallocation
      (Float3_Array, Float3_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
@@ -211,264 +176,32 @@ package body M_Dart.Objects.Meshes is
    procedure Free is new Ada.Unchecked_Deallocation
      (Natural_Array, Natural_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
-     (Node_Array, Node_Array_Access);
+     (Flat_BVH.Node_Array, Node_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
      (Key_Array, Key_Array_Access);
 
-   function Min (A, B : SMALL_FLOAT) return SMALL_FLOAT is
-     (if B < A then B else A) with Inline;
-   function Max (A, B : SMALL_FLOAT) return SMALL_FLOAT is
-     (if B > A then B else A) with Inline;
-   --  Without the NaN handling of 'Min and 'Max (there is no NaN here):
-   --  one instruction each.
-
-   function Union (A, B : Box3) return Box3 is
-     ((Lo => (Min (A.Lo.X, B.Lo.X), Min (A.Lo.Y, B.Lo.Y),
-              Min (A.Lo.Z, B.Lo.Z)),
-       Hi => (Max (A.Hi.X, B.Hi.X), Max (A.Hi.Y, B.Hi.Y),
-              Max (A.Hi.Z, B.Hi.Z))))
-     with Inline;
-
-   function Area (B : Box3) return LARGE_FLOAT is
-     (if B.Lo.X > B.Hi.X then 0.0
-      else 2.0 * (LARGE_FLOAT (B.Hi.X - B.Lo.X) * LARGE_FLOAT (B.Hi.Y - B.Lo.Y)
-                  + LARGE_FLOAT (B.Hi.Y - B.Lo.Y)
-                    * LARGE_FLOAT (B.Hi.Z - B.Lo.Z)
-                  + LARGE_FLOAT (B.Hi.Z - B.Lo.Z)
-                    * LARGE_FLOAT (B.Hi.X - B.Lo.X)));
-   --  The surface area (0 for an empty box).
-
-
-   type Build_Item is record
-      Box      : Box3;
-      Centre   : Point3D;
-      Triangle : Natural;
-   end record;
-   --  A triangle as the BVH builder sees it: its bounds and centroid.
-
-   type Build_Item_Array is array (Natural range <>) of Build_Item;
-   type Build_Item_Array_Access is access Build_Item_Array;
+   subtype Build_Item_Array is Flat_BVH.Build_Item_Array;
+   type Build_Item_Array_Access is access Flat_BVH.Build_Item_Array;
    type Vector_Array is array (Natural range <>) of Vector3D;
    type Vector_Array_Access is access Vector_Array;
    procedure Free is new Ada.Unchecked_Deallocation
-     (Build_Item_Array, Build_Item_Array_Access);
+     (Flat_BVH.Build_Item_Array, Build_Item_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
      (Vector_Array, Vector_Array_Access);
 
-   function Node_Box (N : BVH_Node) return Box3 is
-     ((Lo => (N.Min_X, N.Min_Y, N.Min_Z), Hi => (N.Max_X, N.Max_Y, N.Max_Z)))
-     with Inline;
+   function To_Coordinates (F : Float3) return Flat_BVH.Coordinates is
+     ([F.X, F.Y, F.Z]) with Inline;
 
-   ---------------
-   -- Build_BVH --
-   ---------------
-
-   Bin_Count : constant := 16;
-   --  Bins per axis of the binned SAH (nodes of fewer triangles get one
-   --  bin per triangle).
-   Traversal_Cost : constant := 0.5;
-   --  The cost of visiting a node, against 1 for testing a triangle.
-   SAH_Depth : constant := 32;
-   --  From this depth on, nodes are split at the median, which bounds the
-   --  depth by SAH_Depth + log2 (triangles) < Stack_Size.
-
-   procedure Build_BVH
-     (Items      : in out Build_Item_Array;
-      Nodes      : out Node_Array;
-      Node_Count : out Natural)
-   with Pre => Items'First = 0 and then Nodes'First = 0
-               and then Nodes'Length >= 2 * Items'Length;
-   --  The BVH of the triangles of Items: on return Items are in leaf
-   --  order and Nodes (0 .. Node_Count - 1) holds the nodes, depth-first.
-   --  (The items themselves are partitioned, not indices to them, so that
-   --  every pass reads memory in order.)
-
-   procedure Build_BVH
-     (Items      : in out Build_Item_Array;
-      Nodes      : out Node_Array;
-      Node_Count : out Natural)
-   is
-      Sort_Axis : Axis := X_Axis;
-      --  The axis of the median split under way.
-
-      function Before (Left, Right : Build_Item) return Boolean is
-        (Get (Left.Centre, Sort_Axis) < Get (Right.Centre, Sort_Axis));
-
-      procedure Sort_By_Centroid is new Ada.Containers.Generic_Array_Sort
-        (Natural, Build_Item, Build_Item_Array, Before);
-
-      procedure Set_Node
-        (Index : Natural; Box : Box3; Offset, Count, Split : Natural) is
-      begin
-         Nodes (Index) :=
-           (Min_X  => Box.Lo.X, Min_Y => Box.Lo.Y, Min_Z => Box.Lo.Z,
-            Max_X  => Box.Hi.X, Max_Y => Box.Hi.Y, Max_Z => Box.Hi.Z,
-            Offset => Integer_32 (Offset),
-            Count  => Integer_16 (Count),
-            Axis   => Integer_16 (Split));
-      end Set_Node;
-
-      procedure Build (First, Last, Depth : Natural);
-      --  The node of Items (First .. Last), at Nodes (Node_Count), and its
-      --  descendants after it.
-
-      procedure Build (First, Last, Depth : Natural) is
-         Index      : constant Natural := Node_Count;
-         Count      : constant Natural := Last - First + 1;
-         Box        : Box3 := Empty_Box3;
-         Low, High  : array (Axis) of LARGE_FLOAT :=
-           [others => LARGE_FLOAT'Last];
-         Split_Axis : Axis := X_Axis;
-         Split_Bin  : Natural := 0;
-         Best_Cost  : LARGE_FLOAT := LARGE_FLOAT'Last;
-         Mid        : Natural;
-         Bins_Here  : constant Positive :=
-           Natural'Max (2, Natural'Min (Bin_Count, Count));
-         --  Small nodes get fewer bins: about one per triangle.
-
-         function Bin_Of (Item : Build_Item; A : Axis; Scale : LARGE_FLOAT)
-           return Natural is
-           (Integer'Max
-              (0, Integer'Min
-                 (Bins_Here - 1,
-                  Integer
-                    ((Get (Item.Centre, A) - Low (A)) * Scale - 0.5))))
-           with Inline;
-         --  The bin of a centroid, floor ((c - Low) Scale) clamped to the
-         --  bins: for x >= 0, rounding x - 0.5 to the nearest integer (ties
-         --  away from zero) gives floor (x), but -1 for x = 0.  One
-         --  expression for binning and partitioning, so that both agree.
-      begin
-         Node_Count := Node_Count + 1;
-         High := [others => -LARGE_FLOAT'Last];
-         for I in First .. Last loop
-            Box := Union (Box, Items (I).Box);
-            for A in Axis loop
-               Low (A) := LARGE_FLOAT'Min (Low (A), Get (Items (I).Centre, A));
-               High (A) :=
-                 LARGE_FLOAT'Max (High (A), Get (Items (I).Centre, A));
-            end loop;
-         end loop;
-
-         if Count = 1 then
-            Set_Node (Index, Box, First, 1, 0);
-            return;
-         end if;
-
-         --  Binned SAH over the three axes.
-         if Depth < SAH_Depth then
-            for A in Axis loop
-               if High (A) > Low (A) then
-                  declare
-                     Scale       : constant LARGE_FLOAT :=
-                       LARGE_FLOAT (Bins_Here) / (High (A) - Low (A));
-                     Bins        : array (0 .. Bins_Here - 1) of Box3 :=
-                       [others => Empty_Box3];
-                     Counts      : array (0 .. Bins_Here - 1) of Natural :=
-                       [others => 0];
-                     Right_Area  : array (1 .. Bins_Here - 1) of LARGE_FLOAT;
-                     Right_Count : array (1 .. Bins_Here - 1) of Natural;
-                     Acc         : Box3 := Empty_Box3;
-                     N           : Natural := 0;
-                     Cost        : LARGE_FLOAT;
-                     B           : Natural;
-                  begin
-                     for I in First .. Last loop
-                        B := Bin_Of (Items (I), A, Scale);
-                        Bins (B) := Union (Bins (B), Items (I).Box);
-                        Counts (B) := Counts (B) + 1;
-                     end loop;
-                     --  The right side of split S: bins S .. Bins_Here - 1.
-                     for S in reverse 1 .. Bins_Here - 1 loop
-                        Acc := Union (Acc, Bins (S));
-                        N := N + Counts (S);
-                        Right_Area (S) := Area (Acc);
-                        Right_Count (S) := N;
-                     end loop;
-                     Acc := Empty_Box3;
-                     N := 0;
-                     for S in 1 .. Bins_Here - 1 loop
-                        Acc := Union (Acc, Bins (S - 1));
-                        N := N + Counts (S - 1);
-                        if N > 0 and then Right_Count (S) > 0 then
-                           Cost := LARGE_FLOAT (N) * Area (Acc)
-                             + LARGE_FLOAT (Right_Count (S)) * Right_Area (S);
-                           if Cost < Best_Cost then
-                              Best_Cost := Cost;
-                              Split_Axis := A;
-                              Split_Bin := S;
-                           end if;
-                        end if;
-                     end loop;
-                  end;
-               end if;
-            end loop;
-         end if;
-
-         if Best_Cost < LARGE_FLOAT'Last then
-            --  The SAH cost of the split, in units of one triangle test.
-            Best_Cost := Traversal_Cost
-              + (if Area (Box) > 0.0 then Best_Cost / Area (Box)
-                 else LARGE_FLOAT (Count));
-            if Count <= Max_Leaf and then Best_Cost >= LARGE_FLOAT (Count)
-            then
-               Set_Node (Index, Box, First, Count, 0);
-               return;
-            end if;
-            declare
-               Scale : constant LARGE_FLOAT := LARGE_FLOAT (Bins_Here)
-                 / (High (Split_Axis) - Low (Split_Axis));
-               I     : Natural := First;
-               J     : Natural := Last;
-               Swap  : Build_Item;
-            begin
-               --  Items (First .. I - 1): below the split; (J + 1 .. Last):
-               --  at or above it.
-               while I <= J loop
-                  if Bin_Of (Items (I), Split_Axis, Scale) < Split_Bin then
-                     I := I + 1;
-                  else
-                     Swap := Items (I);
-                     Items (I) := Items (J);
-                     Items (J) := Swap;
-                     exit when J = First;
-                     J := J - 1;
-                  end if;
-               end loop;
-               Mid := I;
-            end;
-         elsif Count <= Max_Leaf then
-            Set_Node (Index, Box, First, Count, 0);
-            return;
-         else
-            --  Too deep for the SAH, or every centroid at one place: the
-            --  median along the widest extent of the centroids.
-            Split_Axis := X_Axis;
-            for A in Y_Axis .. Z_Axis loop
-               if High (A) - Low (A)
-                 > High (Split_Axis) - Low (Split_Axis)
-               then
-                  Split_Axis := A;
-               end if;
-            end loop;
-            Sort_Axis := Split_Axis;
-            Sort_By_Centroid (Items (First .. Last));
-            Mid := First + Count / 2;
-         end if;
-
-         pragma Assert (Mid > First and then Mid <= Last,
-                        "a BVH split left one side empty");
-         Build (First, Mid - 1, Depth + 1);
-         Set_Node (Index, Box, Node_Count, 0, Axis'Pos (Split_Axis));
-         Build (Mid, Last, Depth + 1);
-      end Build;
-
-   begin
-      Node_Count := 0;
-      if Items'Length > 0 then
-         Build (0, Items'Last, 0);
-      end if;
-   end Build_BVH;
+   BVH_Options : constant Flat_BVH.Build_Options :=
+     (Max_Leaf       => Max_Leaf,
+      Bins           => 16,
+      Traversal_Cost => 0.5,
+      Threads        =>
+        Positive (System.Multiprocessors.Number_Of_CPUs),
+      Parallel_Items => 100_000);
+   --  16 bins, leaves of at most Max_Leaf triangles, a node visit half the
+   --  cost of a triangle test; meshes of 100 000 triangles or more are
+   --  built on every core (the same tree as on one).
 
    ------------
    -- Create --
@@ -661,27 +394,34 @@ package body M_Dart.Objects.Meshes is
       declare
          Items : Build_Item_Array_Access :=
            new Build_Item_Array (0 .. Kept_Count - 1);
-         Nodes : Node_Array_Access := new Node_Array (0 .. 2 * Kept_Count);
+         Nodes : Node_Array_Access :=
+           new Node_Array (0 .. Flat_BVH.Node_Capacity (Kept_Count) - 1);
       begin
          for T in 0 .. Kept_Count - 1 loop
-            Items (T).Triangle := T;
-            Items (T).Box := Union (Union ((Points (Kept (T).A),
-                                        Points (Kept (T).A)),
-                                       (Points (Kept (T).B),
-                                        Points (Kept (T).B))),
-                                (Points (Kept (T).C), Points (Kept (T).C)));
-            Items (T).Centre := ConstructPoint3D
-              ((LARGE_FLOAT (Points (Kept (T).A).X)
-                + LARGE_FLOAT (Points (Kept (T).B).X)
-                + LARGE_FLOAT (Points (Kept (T).C).X)) / 3.0,
-               (LARGE_FLOAT (Points (Kept (T).A).Y)
-                + LARGE_FLOAT (Points (Kept (T).B).Y)
-                + LARGE_FLOAT (Points (Kept (T).C).Y)) / 3.0,
-               (LARGE_FLOAT (Points (Kept (T).A).Z)
-                + LARGE_FLOAT (Points (Kept (T).B).Z)
-                + LARGE_FLOAT (Points (Kept (T).C).Z)) / 3.0);
+            declare
+               A : constant Float3 := Points (Kept (T).A);
+               B : constant Float3 := Points (Kept (T).B);
+               C : constant Float3 := Points (Kept (T).C);
+            begin
+               Items (T).Index := Integer_32 (T);
+               Items (T).Box :=
+                 Flat_BVH.Union
+                   (Flat_BVH.Union
+                      ((To_Coordinates (A), To_Coordinates (A)),
+                       To_Coordinates (B)),
+                    To_Coordinates (C));
+               --  The centroid, rounded to single precision: still inside
+               --  the box, whose corners are floats.
+               Items (T).Centre :=
+                 [SMALL_FLOAT ((LARGE_FLOAT (A.X) + LARGE_FLOAT (B.X)
+                                + LARGE_FLOAT (C.X)) / 3.0),
+                  SMALL_FLOAT ((LARGE_FLOAT (A.Y) + LARGE_FLOAT (B.Y)
+                                + LARGE_FLOAT (C.Y)) / 3.0),
+                  SMALL_FLOAT ((LARGE_FLOAT (A.Z) + LARGE_FLOAT (B.Z)
+                                + LARGE_FLOAT (C.Z)) / 3.0)];
+            end;
          end loop;
-         Build_BVH (Items.all, Nodes.all, Node_Count);
+         Flat_BVH.Build (Items.all, Nodes.all, Node_Count, BVH_Options);
 
          State := new Mesh_State
            (Last_Vertex   => Vertex_Total - 1,
@@ -699,16 +439,21 @@ package body M_Dart.Objects.Meshes is
             end loop;
          end if;
          for T in 0 .. Kept_Count - 1 loop
-            State.Triangles (T) := Kept (Items (T).Triangle);
+            State.Triangles (T) := Kept (Natural (Items (T).Index));
             State.Materials (T) :=
-              (if Kept_Slot (Items (T).Triangle) in Slot_Materials'Range
-               then Slot_Materials (Kept_Slot (Items (T).Triangle))
+              (if Kept_Slot (Natural (Items (T).Index)) in Slot_Materials'Range
+               then Slot_Materials (Kept_Slot (Natural (Items (T).Index)))
                else No_Material);
          end loop;
          State.Nodes := Nodes (0 .. Node_Count - 1);
          if Node_Count > 0 then
-            State.Box := Make (To_Point (Node_Box (Nodes (0)).Lo),
-                               To_Point (Node_Box (Nodes (0)).Hi));
+            State.Box :=
+              Make (ConstructPoint3D (LARGE_FLOAT (Nodes (0).Box.Lo (0)),
+                                      LARGE_FLOAT (Nodes (0).Box.Lo (1)),
+                                      LARGE_FLOAT (Nodes (0).Box.Lo (2))),
+                    ConstructPoint3D (LARGE_FLOAT (Nodes (0).Box.Hi (0)),
+                                      LARGE_FLOAT (Nodes (0).Box.Hi (1)),
+                                      LARGE_FLOAT (Nodes (0).Box.Hi (2))));
          else
             State.Box := Empty;
          end if;
@@ -813,119 +558,38 @@ package body M_Dart.Objects.Meshes is
 
    procedure Traverse (S : Mesh_State; R : Ray; T_Min, T_Max : LARGE_FLOAT)
    is
-      O     : constant Point3D := R.Origin;
-      D     : constant Vector3D := R.Direction;
-      OX    : constant LARGE_FLOAT := GetX (O);
-      OY    : constant LARGE_FLOAT := GetY (O);
-      OZ    : constant LARGE_FLOAT := GetZ (O);
-      IX    : constant LARGE_FLOAT := 1.0 / GetX (D);
-      IY    : constant LARGE_FLOAT := 1.0 / GetY (D);
-      IZ    : constant LARGE_FLOAT := 1.0 / GetZ (D);
-      --  +-infinity along an axis the ray is parallel to.
-      Negative : constant array (Integer_16 range 0 .. 2) of Boolean :=
-        [IX < 0.0, IY < 0.0, IZ < 0.0];
-      Stack : array (1 .. Stack_Size) of Natural;
-      Top   : Natural := 0;
-      Node  : Natural := 0;
-      T_Far : LARGE_FLOAT := T_Max;
-      Stop  : Boolean := False;
+      O : constant Point3D := R.Origin;
+      D : constant Vector3D := R.Direction;
 
-      function Enters (N : BVH_Node) return Boolean with Inline;
-      --  The slab test of N against (T_Min, T_Far).  NaN (0 times an
-      --  infinity: the origin on a slab plane of a parallel ray) fails
-      --  every comparison and leaves the interval as it is.
+      procedure Visit_Leaf
+        (First, Count : Natural;
+         T_Far        : in out LARGE_FLOAT;
+         Stop         : out Boolean) with Inline;
+      --  Test the triangles of one leaf.
 
-      function Enters (N : BVH_Node) return Boolean is
-         Near : LARGE_FLOAT := T_Min;
-         Far  : LARGE_FLOAT := T_Far;
-         T0, T1 : LARGE_FLOAT;
+      procedure Visit_Leaf
+        (First, Count : Natural;
+         T_Far        : in out LARGE_FLOAT;
+         Stop         : out Boolean)
+      is
+         T, B1, B2 : LARGE_FLOAT;
+         Hit       : Boolean;
       begin
-         if Negative (0) then
-            T0 := (LARGE_FLOAT (N.Max_X) - OX) * IX;
-            T1 := (LARGE_FLOAT (N.Min_X) - OX) * IX;
-         else
-            T0 := (LARGE_FLOAT (N.Min_X) - OX) * IX;
-            T1 := (LARGE_FLOAT (N.Max_X) - OX) * IX;
-         end if;
-         if T0 > Near then
-            Near := T0;
-         end if;
-         if T1 * Robust_Far < Far then
-            Far := T1 * Robust_Far;
-         end if;
-         if Negative (1) then
-            T0 := (LARGE_FLOAT (N.Max_Y) - OY) * IY;
-            T1 := (LARGE_FLOAT (N.Min_Y) - OY) * IY;
-         else
-            T0 := (LARGE_FLOAT (N.Min_Y) - OY) * IY;
-            T1 := (LARGE_FLOAT (N.Max_Y) - OY) * IY;
-         end if;
-         if T0 > Near then
-            Near := T0;
-         end if;
-         if T1 * Robust_Far < Far then
-            Far := T1 * Robust_Far;
-         end if;
-         if Negative (2) then
-            T0 := (LARGE_FLOAT (N.Max_Z) - OZ) * IZ;
-            T1 := (LARGE_FLOAT (N.Min_Z) - OZ) * IZ;
-         else
-            T0 := (LARGE_FLOAT (N.Min_Z) - OZ) * IZ;
-            T1 := (LARGE_FLOAT (N.Max_Z) - OZ) * IZ;
-         end if;
-         if T0 > Near then
-            Near := T0;
-         end if;
-         if T1 * Robust_Far < Far then
-            Far := T1 * Robust_Far;
-         end if;
-         return Near <= Far;
-      end Enters;
-
-      T, B1, B2 : LARGE_FLOAT;
-      Hit       : Boolean;
-   begin
-      if S.Last_Node < 0 then
-         return;
-      end if;
-      loop
-         declare
-            N       : BVH_Node renames S.Nodes (Node);
-            Descend : Boolean := False;
-         begin
-            if Enters (N) then
-               if N.Count > 0 then
-                  for K in Natural (N.Offset)
-                        .. Natural (N.Offset) + Natural (N.Count) - 1
-                  loop
-                     Hit_Triangle (S, K, O, D, T_Min, T_Far, T, B1, B2, Hit);
-                     if Hit then
-                        Found (K, T, B1, B2, T_Far, Stop);
-                        if Stop then
-                           return;
-                        end if;
-                     end if;
-                  end loop;
-               else
-                  --  Visit first the child on the side the ray comes from.
-                  Top := Top + 1;
-                  Descend := True;
-                  if Negative (N.Axis) then
-                     Stack (Top) := Node + 1;
-                     Node := Natural (N.Offset);
-                  else
-                     Stack (Top) := Natural (N.Offset);
-                     Node := Node + 1;
-                  end if;
+         Stop := False;
+         for K in First .. First + Count - 1 loop
+            Hit_Triangle (S, K, O, D, T_Min, T_Far, T, B1, B2, Hit);
+            if Hit then
+               Found (K, T, B1, B2, T_Far, Stop);
+               if Stop then
+                  return;
                end if;
             end if;
-            if not Descend then
-               exit when Top = 0;
-               Node := Stack (Top);
-               Top := Top - 1;
-            end if;
-         end;
-      end loop;
+         end loop;
+      end Visit_Leaf;
+
+      procedure Walk is new Flat_BVH.Traverse (Visit_Leaf);
+   begin
+      Walk (S.Nodes, R, T_Min, T_Max);
    end Traverse;
 
    -----------------
@@ -1228,15 +892,13 @@ package body M_Dart.Objects.Meshes is
       Next  : Natural := 0;
       --  The index the depth-first walk expects for the next node.
 
-      function Inside (Inner, Outer : Box3) return Boolean is
-        (Inner.Lo.X >= Outer.Lo.X and then Inner.Lo.Y >= Outer.Lo.Y
-         and then Inner.Lo.Z >= Outer.Lo.Z and then Inner.Hi.X <= Outer.Hi.X
-         and then Inner.Hi.Y <= Outer.Hi.Y and then Inner.Hi.Z <= Outer.Hi.Z);
+      function Inside (Inner, Outer : Flat_BVH.Box3) return Boolean
+        renames Flat_BVH.Inside;
 
       function Check (Index, Depth : Natural) return String;
 
       function Check (Index, Depth : Natural) return String is
-         N : BVH_Node renames S.Nodes (Index);
+         N : Flat_BVH.Node renames S.Nodes (Index);
       begin
          if Index /= Next then
             return "node" & Index'Image & " out of depth-first order";
@@ -1259,8 +921,9 @@ package body M_Dart.Objects.Meshes is
                for V of Natural_Array'[S.Triangles (K).A, S.Triangles (K).B,
                                        S.Triangles (K).C]
                loop
-                  if not Inside ((S.Positions (V), S.Positions (V)),
-                                 Node_Box (N))
+                  if not Inside ((To_Coordinates (S.Positions (V)),
+                                  To_Coordinates (S.Positions (V))),
+                                 N.Box)
                   then
                      return "leaf" & Index'Image & " misses a vertex";
                   end if;
@@ -1271,9 +934,8 @@ package body M_Dart.Objects.Meshes is
            or else Natural (N.Offset) <= Index + 1
          then
             return "node" & Index'Image & " has a bad second child";
-         elsif not Inside (Node_Box (S.Nodes (Index + 1)), Node_Box (N))
-           or else not Inside (Node_Box (S.Nodes (Natural (N.Offset))),
-                               Node_Box (N))
+         elsif not Inside (S.Nodes (Index + 1).Box, N.Box)
+           or else not Inside (S.Nodes (Natural (N.Offset)).Box, N.Box)
          then
             return "node" & Index'Image & " does not hold its children";
          end if;

@@ -17,9 +17,11 @@ with Ada.Containers.Vectors;
 --  A mesh is closed when every edge is shared by exactly two triangles
 --  (checked at creation); only then may it be a CSG operand.
 --
---  The BVH: binned SAH over the triangle centroids (16 bins), leaves of at
---  most 4 triangles, 32-byte nodes in one array in depth-first
---  order, walked near child first with a fixed stack.  The ray-triangle
+--  The BVH (M_Dart.Acceleration.Flat_BVH): binned SAH over the triangle
+--  centroids (16 bins), leaves of at most 4 triangles, 32-byte nodes in one
+--  array in depth-first order, walked near child first with a fixed stack;
+--  meshes of 100 000 triangles or more are built by one task per core
+--  (the same tree as with one).  The ray-triangle
 --  test is Möller–Trumbore in double precision on the single-precision
 --  vertices, with a margin of 1e-12 (barycentric) at the edges so that a
 --  ray through a shared edge never falls between its two triangles.

@@ -198,6 +198,19 @@ package body M_Dart.Scene_Files.Lexer is
          Chain.Delete_Last;
       end Include;
 
+      procedure Emit_Text
+        (T : Token; Kind : Token_Kind; First : Positive; Last : Natural) is
+         U : Token := T;
+      begin
+         U.Kind := Kind;
+         U.First := Length (Stream.Pool) + 1;
+         Append (Stream.Pool, Text (First .. Last));
+         U.Last := Length (Stream.Pool);
+         Emit (U);
+      end Emit_Text;
+      --  Emit T as an identifier or string (Kind) whose text is Text (First
+      --  .. Last), kept in the pool.
+
       procedure Simple (Kind : Token_Kind; Start : Natural) is
          T : Token := Here (Start);
       begin
@@ -345,7 +358,7 @@ package body M_Dart.Scene_Files.Lexer is
                when '"' =>
                   declare
                      Start : constant Natural := I;
-                     T     : Token := Here (I);
+                     T     : constant Token := Here (I);
                   begin
                      I := I + 1;
                      while I <= Text'Last and then Text (I) /= '"' loop
@@ -360,12 +373,8 @@ package body M_Dart.Scene_Files.Lexer is
                      if I > Text'Last then
                         Error (Start, "unterminated string");
                      end if;
-                     T.Kind := String_Literal;
-                     T.First := Length (Stream.Pool) + 1;
-                     Append (Stream.Pool, Text (Start + 1 .. I - 1));
-                     T.Last := Length (Stream.Pool);
                      I := I + 1;
-                     Emit (T);
+                     Emit_Text (T, String_Literal, Start + 1, I - 2);
                   end;
                when '0' .. '9' =>
                   Lex_Number;
@@ -394,18 +403,14 @@ package body M_Dart.Scene_Files.Lexer is
                   if Is_Identifier_Start (C) then
                      declare
                         Start : constant Natural := I;
-                        T     : Token := Here (I);
+                        T     : constant Token := Here (I);
                      begin
                         while I <= Text'Last
                           and then Is_Identifier_Char (Text (I))
                         loop
                            I := I + 1;
                         end loop;
-                        T.Kind := Identifier;
-                        T.First := Length (Stream.Pool) + 1;
-                        Append (Stream.Pool, Text (Start .. I - 1));
-                        T.Last := Length (Stream.Pool);
-                        Emit (T);
+                        Emit_Text (T, Identifier, Start, I - 1);
                      end;
                   elsif C in ' ' .. '~' then
                      Error (I, "unexpected character '" & C & "'");

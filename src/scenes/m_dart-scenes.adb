@@ -30,14 +30,14 @@ package body M_Dart.Scenes is
      return Materials.Material is
      (if Id = No_Material or else Id > Natural (W.Materials.Length)
       then Materials.Default_Material
-      else W.Materials (Id));
+      else W.Materials.Element (Id));
 
    function Ambient_Light (W : World) return RGB_Color is
       Sum : RGB_Color := Black;
    begin
-      for L of W.Lights loop
-         if L.Kind = Lights.Ambient then
-            Sum := Sum + Lights.Ambient_Radiance (L);
+      for I in 1 .. Natural (W.Lights.Length) loop
+         if W.Lights.Element (I).Kind = Lights.Ambient then
+            Sum := Sum + Lights.Ambient_Radiance (W.Lights.Element (I));
          end if;
       end loop;
       return Sum;

@@ -126,6 +126,11 @@ package M_Dart.Scenes is
    function Material_Of (W : World; Id : Material_Id)
      return Materials.Material;
    --  The material of Id; the default matte for No_Material.
+   --
+   --  Renderers read the vectors of a World with Element, never with
+   --  "for ... of" or indexing (Constant_Reference): those update the
+   --  container's tampering counters, a write to memory that every task
+   --  shares, which costs the second processor its speed.
 
    function Ambient_Light (W : World) return RGB_Color;
    --  The sum of the radiance of every ambient light.

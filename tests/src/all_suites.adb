@@ -19,6 +19,7 @@ with Shape_Suites;
 with M_Dart.Objects.Meshes.Tests;
 with M_Dart.Mesh_Files.Tests;
 with M_Dart.Scene_Files.Tests;
+with M_Dart.Acceleration.Tests;
 
 package body All_Suites is
 
@@ -47,6 +48,7 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Objects.Meshes.Tests.Suite);
       Result.Add_Test (M_Dart.Mesh_Files.Tests.Suite);
       Result.Add_Test (M_Dart.Scene_Files.Tests.Suite);
+      Result.Add_Test (M_Dart.Acceleration.Tests.Suite);
       return Result;
    end Suite;
 
