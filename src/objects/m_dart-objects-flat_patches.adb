@@ -1,7 +1,8 @@
 package body M_Dart.Objects.Flat_Patches is
 
    function Intersect_Patch
-     (Shape         : Patch_Shape;
+     (Obj           : Object'Class;
+      Shape         : Patch_Shape;
       Corner        : Point3D;
       Edge1, Edge2  : Vector3D;
       Normal        : Normal3D;
@@ -45,6 +46,7 @@ package body M_Dart.Objects.Flat_Patches is
               DPDU             => Edge1,
               Material         => No_Material,
               Casts_Shadows    => True);
+      Set_Object_Properties (Obj, Hit);
       return True;
    end Intersect_Patch;
 

@@ -9,7 +9,8 @@ private package M_Dart.Objects.Flat_Patches is
    --  The bounds of (a, b): the unit square or the unit triangle.
 
    function Intersect_Patch
-     (Shape         : Patch_Shape;
+     (Obj           : Object'Class;
+      Shape         : Patch_Shape;
       Corner        : Point3D;
       Edge1, Edge2  : Vector3D;
       Normal        : Normal3D;
@@ -21,8 +22,8 @@ private package M_Dart.Objects.Flat_Patches is
    --  a·Edge1 + b·Edge2 solved by Cramer's rule with triple products.
    --  True when the ray meets the patch for t in (T_Min, T_Max); then Hit
    --  is t, the point, Normal (the unit Edge1 × Edge2) as both normals,
-   --  (u, v) = (a, b), dP/du = Edge1, no material and Casts_Shadows: the
-   --  caller adds its object's properties.  Otherwise Hit is unchanged.
-   --  A ray parallel to the plane misses.
+   --  (u, v) = (a, b), dP/du = Edge1, and the properties of Obj (the
+   --  rectangle or triangle: Set_Object_Properties).  Otherwise Hit is
+   --  unchanged.  A ray parallel to the plane misses.
 
 end M_Dart.Objects.Flat_Patches;

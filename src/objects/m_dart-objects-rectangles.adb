@@ -19,17 +19,10 @@ package body M_Dart.Objects.Rectangles is
    overriding function Intersect
      (Obj : Rectangle; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       Hit : in out Hit_Record) return Boolean is
-   begin
-      --  The parallelogram's bounds a, b in [0, 1] (Flat_Patches).
-      if Flat_Patches.Intersect_Patch
-           (Flat_Patches.Parallelogram, Obj.Corner, Obj.Edge1, Obj.Edge2,
-            Obj.Normal, R, T_Min, T_Max, Hit)
-      then
-         Set_Object_Properties (Obj, Hit);
-         return True;
-      end if;
-      return False;
-   end Intersect;
+     (Flat_Patches.Intersect_Patch
+        (Obj, Flat_Patches.Parallelogram, Obj.Corner, Obj.Edge1, Obj.Edge2,
+         Obj.Normal, R, T_Min, T_Max, Hit));
+   --  The parallelogram's bounds a, b in [0, 1] (Flat_Patches).
 
    overriding function Bounds (Obj : Rectangle) return Bounding_Box is
      (Union (Make (Obj.Corner, Obj.Corner + Obj.Edge1 + Obj.Edge2),

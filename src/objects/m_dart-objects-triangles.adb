@@ -19,18 +19,11 @@ package body M_Dart.Objects.Triangles is
    overriding function Intersect
      (Obj : Triangle; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       Hit : in out Hit_Record) return Boolean is
-   begin
-      --  P1 + u·Edge1 + v·Edge2 with u, v >= 0 and u + v <= 1 inside
-      --  (Flat_Patches).
-      if Flat_Patches.Intersect_Patch
-           (Flat_Patches.Triangle, Obj.P1, Obj.Edge1, Obj.Edge2, Obj.Normal,
-            R, T_Min, T_Max, Hit)
-      then
-         Set_Object_Properties (Obj, Hit);
-         return True;
-      end if;
-      return False;
-   end Intersect;
+     (Flat_Patches.Intersect_Patch
+        (Obj, Flat_Patches.Triangle, Obj.P1, Obj.Edge1, Obj.Edge2,
+         Obj.Normal, R, T_Min, T_Max, Hit));
+   --  P1 + u·Edge1 + v·Edge2 with u, v >= 0 and u + v <= 1 inside
+   --  (Flat_Patches).
 
    overriding function Bounds (Obj : Triangle) return Bounding_Box is
      (Union (Make (Obj.P1, Obj.P2), Obj.P3));

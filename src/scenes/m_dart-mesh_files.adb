@@ -1,6 +1,7 @@
 with Ada.Characters.Handling;
 with Ada.Containers;
 with Ada.Directories;
+with Ada.Strings.Fixed;
 with Ada.Real_Time;
 with Ada.Unchecked_Conversion;
 with Ada.Unchecked_Deallocation;
@@ -928,6 +929,12 @@ package body M_Dart.Mesh_Files is
    type Scalar_Kind is
      (Int8, UInt8, Int16, UInt16, Int32, UInt32, Float32, Float64);
 
+   C_Name : constant array (Scalar_Kind) of String (1 .. 6) :=
+     ["char  ", "uchar ", "short ", "ushort", "int   ", "uint  ", "float ",
+      "double"];
+   --  The PLY names of each kind besides its own ("int8" for Int8...),
+   --  blank-padded.
+
    Kind_Size : constant array (Scalar_Kind) of Positive :=
      [Int8 | UInt8 => 1, Int16 | UInt16 => 2, Int32 | UInt32 | Float32 => 4,
       Float64 => 8];
@@ -1025,23 +1032,14 @@ package body M_Dart.Mesh_Files is
          function Kind_Of (First, Last : Natural) return Scalar_Kind is
             Name : String renames Text (First .. Last);
          begin
-            if Name = "char" or else Name = "int8" then
-               return Int8;
-            elsif Name = "uchar" or else Name = "uint8" then
-               return UInt8;
-            elsif Name = "short" or else Name = "int16" then
-               return Int16;
-            elsif Name = "ushort" or else Name = "uint16" then
-               return UInt16;
-            elsif Name = "int" or else Name = "int32" then
-               return Int32;
-            elsif Name = "uint" or else Name = "uint32" then
-               return UInt32;
-            elsif Name = "float" or else Name = "float32" then
-               return Float32;
-            elsif Name = "double" or else Name = "float64" then
-               return Float64;
-            elsif Last < First then
+            for K in Scalar_Kind loop
+               if Name = Ada.Strings.Fixed.Trim (C_Name (K), Ada.Strings.Right)
+                 or else Name = Ada.Characters.Handling.To_Lower (K'Image)
+               then
+                  return K;
+               end if;
+            end loop;
+            if Last < First then
                Fail_Header ("missing property type");
             else
                Fail_Header ("unknown property type '" & Name & "'");
