@@ -84,6 +84,7 @@ package M_Dart.Acceleration.Flat_BVH is
    --  A primitive as the builder sees it (40 bytes).
 
    type Build_Item_Array is array (Natural range <>) of Build_Item;
+   --  The primitives of a build; reordered by it into leaf order.
 
    type Node is record
       Box    : Box3;

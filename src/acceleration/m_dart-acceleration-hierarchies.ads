@@ -1,5 +1,5 @@
-with M_Dart.StdTypes; use M_Dart.StdTypes;
-with M_Dart.Rays;     use M_Dart.Rays;
+with M_Dart.StdTypes;       use M_Dart.StdTypes;
+with M_Dart.Rays;           use M_Dart.Rays;
 with M_Dart.Bounding_Boxes; use M_Dart.Bounding_Boxes;
 
 private with M_Dart.Acceleration.Flat_BVH;
@@ -93,15 +93,15 @@ private
    type Item_Array_Access is access Flat_BVH.Build_Item_Array;
 
    type Hierarchy is limited record
-      Nodes     : Node_Array_Access;
+      Nodes        : Node_Array_Access;
       --  The tree, or null when no member has finite bounds.
       Leaf_Objects : Access_Array_Access;
       --  The members of the tree in leaf order (a leaf's Offset indexes
       --  this).
-      Items     : Item_Array_Access;
+      Items        : Item_Array_Access;
       --  The boxes the tree was built from, in the same order (for
       --  Check_Structure).
-      Unbounded : Access_Array_Access;
+      Unbounded    : Access_Array_Access;
       --  The members outside the tree, or null.
    end record;
 

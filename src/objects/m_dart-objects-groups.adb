@@ -31,12 +31,25 @@ package body M_Dart.Objects.Groups is
    -- Accelerate --
    ----------------
 
-   procedure Accelerate (Obj : in out Group; How : Acceleration.Method) is
+   Pass : Natural := 0;
+   --  The number of calls of Accelerate so far: each marks the groups it
+   --  has seen with its own number, so that a group shared by many
+   --  instances is visited once per call (and a group that would contain
+   --  itself does not loop).  Accelerate is never called concurrently.
+
+   procedure Visit
+     (Obj : in out Group'Class; How : Acceleration.Method; This : Positive);
+   --  Accelerate Obj and the groups nested in it, unless pass This has
+   --  seen Obj already.
+
+   procedure Visit
+     (Obj : in out Group'Class; How : Acceleration.Method; This : Positive)
+   is
    begin
-      if Obj.Busy then
+      if Obj.Visited = This then
          return;
       end if;
-      Obj.Busy := True;
+      Obj.Visited := This;
       --  The nested groups first: through any chain of instances.
       for M of Obj.Members loop
          declare
@@ -47,15 +60,15 @@ package body M_Dart.Objects.Groups is
                                               (Inner.all));
             end loop;
             if Inner.all in Group'Class then
-               Group'Class (Inner.all).Accelerate (How);
+               Visit (Group'Class (Inner.all), How, This);
             end if;
          end;
       end loop;
       if How = Acceleration.None then
-         Drop_Structure (Obj);
+         Drop_Structure (Group (Obj));
       elsif Obj.Method /= How then
          --  (A structure How built before, with no Add since, is kept.)
-         Drop_Structure (Obj);
+         Drop_Structure (Group (Obj));
          declare
             type Object_Array_Access is access Acceleration.Object_Array;
             procedure Free is new Ada.Unchecked_Deallocation
@@ -76,15 +89,20 @@ package body M_Dart.Objects.Groups is
                   null;
             end case;
             Free (Children);
+         exception
+            when others =>
+               Free (Children);
+               Drop_Structure (Group (Obj));
+               raise;
          end;
          Obj.Method := How;
       end if;
-      Obj.Busy := False;
-   exception
-      when others =>
-         Drop_Structure (Obj);
-         Obj.Busy := False;
-         raise;
+   end Visit;
+
+   procedure Accelerate (Obj : in out Group; How : Acceleration.Method) is
+   begin
+      Pass := (if Pass = Natural'Last then 1 else Pass + 1);
+      Visit (Group'Class (Obj), How, Pass);
    end Accelerate;
 
    function Acceleration_Method (Obj : Group) return Acceleration.Method is

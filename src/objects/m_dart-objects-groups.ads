@@ -41,18 +41,22 @@ package M_Dart.Objects.Groups is
    --  first and the same way: every member that is a group, or an
    --  instance (of an instance ...) of a group, so that a group defined
    --  once and placed many times is accelerated once, as shared as its
-   --  geometry.  A structure already built by How, with no Add since, is
-   --  kept (calling Accelerate again costs only the walk over the nested
-   --  groups).  Not reached: groups inside CSG operands (a group is not
-   --  closed, so it cannot be one).
+   --  geometry (each group is visited once per call, however many
+   --  instances refer to it).  A structure already built by How, with no
+   --  Add since, is kept (calling Accelerate again costs only the walk
+   --  over the nested groups).  Not reached: groups inside CSG operands (a
+   --  group is not closed, so it cannot be one).  Not to be called while
+   --  rays are traced, nor from two tasks at once.
 
    function Acceleration_Method (Obj : Group) return Acceleration.Method;
    --  The structure Intersect and Occluded go through now: None before
    --  Accelerate and after an Add.
 
    function Length (Obj : Group) return Natural;
+   --  The number of members.
    function Child (Obj : Group; Index : Positive) return Object_Access
      with Pre => Index <= Obj.Length;
+   --  The member Index, in the order they were added.
 
    overriding function Intersect
      (Obj : Group; R : Ray; T_Min, T_Max : LARGE_FLOAT;
@@ -94,9 +98,9 @@ private
       --  Built when Method is BVH, else empty.
       Cells   : Acceleration.Grids.Grid;
       --  Built when Method is Grid, else empty.
-      Busy    : Boolean := False;
-      --  Accelerate is at work on this group (guards against a group that
-      --  would contain itself).
+      Visited : Natural := 0;
+      --  The last call of Accelerate that reached this group (see the
+      --  body).
    end record;
 
 end M_Dart.Objects.Groups;

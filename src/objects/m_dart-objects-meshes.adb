@@ -92,23 +92,25 @@ package body M_Dart.Objects.Meshes is
       then
          return False;
       end if;
-      for Index of Data.Triangles loop
-         if Index >= Vertices then
+      --  By index and Element, not by `of` or indexing: those make a
+      --  controlled reference per element, far slower on a million.
+      for I in 0 .. Natural (Data.Triangles.Length) - 1 loop
+         if Data.Triangles.Element (I) >= Vertices then
             return False;
          end if;
       end loop;
-      for F of Data.Positions loop
-         if not Finite (F) then
+      for I in 0 .. Natural (Data.Positions.Length) - 1 loop
+         if not Finite (Data.Positions.Element (I)) then
             return False;
          end if;
       end loop;
-      for F of Data.Normals loop
-         if not Finite (F) then
+      for I in 0 .. Natural (Data.Normals.Length) - 1 loop
+         if not Finite (Data.Normals.Element (I)) then
             return False;
          end if;
       end loop;
-      for F of Data.UVs loop
-         if not Finite (F) then
+      for I in 0 .. Natural (Data.UVs.Length) - 1 loop
+         if not Finite (Data.UVs.Element (I)) then
             return False;
          end if;
       end loop;
@@ -265,21 +267,23 @@ package body M_Dart.Objects.Meshes is
       Result    : constant Mesh_Access := new Mesh;
    begin
       for V in 0 .. Vertex_Total - 1 loop
-         Points (V) := (Data.Positions (3 * V), Data.Positions (3 * V + 1),
-                        Data.Positions (3 * V + 2));
+         Points (V) := (Data.Positions.Element (3 * V),
+                        Data.Positions.Element (3 * V + 1),
+                        Data.Positions.Element (3 * V + 2));
       end loop;
 
       --  Drop the degenerate triangles.
       for T in 0 .. Input_Total - 1 loop
          declare
             C : constant Corners :=
-              (Data.Triangles (3 * T), Data.Triangles (3 * T + 1),
-               Data.Triangles (3 * T + 2));
+              (Data.Triangles.Element (3 * T),
+               Data.Triangles.Element (3 * T + 1),
+               Data.Triangles.Element (3 * T + 2));
          begin
             if Length_Squared (Face_Vector (C)) > 0.0 then
                Kept (Kept_Count) := C;
                Kept_Slot (Kept_Count) :=
-                 (if Data.Slots.Is_Empty then 0 else Data.Slots (T));
+                 (if Data.Slots.Is_Empty then 0 else Data.Slots.Element (T));
                Kept_Count := Kept_Count + 1;
             end if;
          end;
@@ -435,7 +439,8 @@ package body M_Dart.Objects.Meshes is
          end if;
          if Has_UVs then
             for V in 0 .. Vertex_Total - 1 loop
-               State.UVs (V) := (Data.UVs (2 * V), Data.UVs (2 * V + 1));
+               State.UVs (V) := (Data.UVs.Element (2 * V),
+                                 Data.UVs.Element (2 * V + 1));
             end loop;
          end if;
          for T in 0 .. Kept_Count - 1 loop
