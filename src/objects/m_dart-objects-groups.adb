@@ -130,13 +130,20 @@ package body M_Dart.Objects.Groups is
             Found := Acceleration.Grids.Intersect
               (Obj.Cells, R, T_Min, T_Max, Hit);
          when Acceleration.None =>
-            for M of Obj.Members loop
-               if Bounding_Boxes.Hit (M.Box, R, T_Min, Nearest, T0, T1)
-                 and then M.Child.Intersect (R, T_Min, Nearest, Hit)
-               then
-                  Nearest := Hit.T;
-                  Found := True;
-               end if;
+            --  Element, not "for ... of": the loop runs per ray in every
+            --  task, and the iterator would write the vector's shared
+            --  tampering counter.
+            for I in 1 .. Natural (Obj.Members.Length) loop
+               declare
+                  M : constant Member := Obj.Members.Element (I);
+               begin
+                  if Bounding_Boxes.Hit (M.Box, R, T_Min, Nearest, T0, T1)
+                    and then M.Child.Intersect (R, T_Min, Nearest, Hit)
+                  then
+                     Nearest := Hit.T;
+                     Found := True;
+                  end if;
+               end;
             end loop;
       end case;
       if Found then
@@ -162,12 +169,16 @@ package body M_Dart.Objects.Groups is
          when Acceleration.None =>
             null;
       end case;
-      for M of Obj.Members loop
-         if Bounding_Boxes.Hit (M.Box, R, T_Min, T_Max, T0, T1)
-           and then M.Child.Occluded (R, T_Min, T_Max)
-         then
-            return True;
-         end if;
+      for I in 1 .. Natural (Obj.Members.Length) loop
+         declare
+            M : constant Member := Obj.Members.Element (I);
+         begin
+            if Bounding_Boxes.Hit (M.Box, R, T_Min, T_Max, T0, T1)
+              and then M.Child.Occluded (R, T_Min, T_Max)
+            then
+               return True;
+            end if;
+         end;
       end loop;
       return False;
    end Occluded;
