@@ -43,7 +43,7 @@ test: build-checked
 examples: build
 	cd build && ../$(BIN)/release/ch07_sphere_tracer && ../$(BIN)/release/ch09_sampling
 
-SCENES := sphere box cylinder cone torus plane disk rectangle triangle csg mesh tour
+SCENES := ch07_spheres sphere box cylinder cone torus plane disk rectangle triangle csg mesh tour spheres
 
 # The pictures of docs/images, made by the tool and the examples themselves.
 images: build
