@@ -194,6 +194,14 @@ package body M_Dart.Objects.Meshes is
    function To_Coordinates (F : Float3) return Flat_BVH.Coordinates is
      ([F.X, F.Y, F.Z]) with Inline;
 
+   function Triangle_Box (A, B, C : Float3) return Flat_BVH.Box3 is
+     (Flat_BVH.Union
+        (Flat_BVH.Union ((To_Coordinates (A), To_Coordinates (A)),
+                         To_Coordinates (B)),
+         To_Coordinates (C)));
+   --  The bounds of a triangle, in single precision (exact: the corners
+   --  are the vertices' own coordinates).
+
    BVH_Options : constant Flat_BVH.Build_Options :=
      (Max_Leaf       => Max_Leaf,
       Bins           => 16,
@@ -408,12 +416,7 @@ package body M_Dart.Objects.Meshes is
                C : constant Float3 := Points (Kept (T).C);
             begin
                Items (T).Index := Integer_32 (T);
-               Items (T).Box :=
-                 Flat_BVH.Union
-                   (Flat_BVH.Union
-                      ((To_Coordinates (A), To_Coordinates (A)),
-                       To_Coordinates (B)),
-                    To_Coordinates (C));
+               Items (T).Box := Triangle_Box (A, B, C);
                --  The centroid, rounded to single precision: still inside
                --  the box, whose corners are floats.
                Items (T).Centre :=
@@ -892,86 +895,26 @@ package body M_Dart.Objects.Meshes is
      (Obj.State.Last_Node + 1);
 
    function Check_Structure (Obj : Mesh) return String is
-      S     : Mesh_State renames Obj.State.all;
-      Seen  : array (0 .. S.Last_Triangle) of Boolean := [others => False];
-      Next  : Natural := 0;
-      --  The index the depth-first walk expects for the next node.
-
-      function Inside (Inner, Outer : Flat_BVH.Box3) return Boolean
-        renames Flat_BVH.Inside;
-
-      function Check (Index, Depth : Natural) return String;
-
-      function Check (Index, Depth : Natural) return String is
-         N : Flat_BVH.Node renames S.Nodes (Index);
-      begin
-         if Index /= Next then
-            return "node" & Index'Image & " out of depth-first order";
-         elsif Depth >= Stack_Size then
-            return "node" & Index'Image & " too deep";
-         end if;
-         Next := Next + 1;
-         if N.Count > 0 then
-            if Natural (N.Count) > Max_Leaf then
-               return "leaf" & Index'Image & " has" & N.Count'Image
-                 & " triangles";
-            end if;
-            for K in Natural (N.Offset)
-              .. Natural (N.Offset) + Natural (N.Count) - 1
-            loop
-               if K > S.Last_Triangle or else Seen (K) then
-                  return "triangle" & K'Image & " in two leaves or none";
-               end if;
-               Seen (K) := True;
-               for V of Natural_Array'[S.Triangles (K).A, S.Triangles (K).B,
-                                       S.Triangles (K).C]
-               loop
-                  if not Inside ((To_Coordinates (S.Positions (V)),
-                                  To_Coordinates (S.Positions (V))),
-                                 N.Box)
-                  then
-                     return "leaf" & Index'Image & " misses a vertex";
-                  end if;
-               end loop;
-            end loop;
-            return "";
-         elsif Natural (N.Offset) > S.Last_Node
-           or else Natural (N.Offset) <= Index + 1
-         then
-            return "node" & Index'Image & " has a bad second child";
-         elsif not Inside (S.Nodes (Index + 1).Box, N.Box)
-           or else not Inside (S.Nodes (Natural (N.Offset)).Box, N.Box)
-         then
-            return "node" & Index'Image & " does not hold its children";
-         end if;
-         declare
-            Left : constant String := Check (Index + 1, Depth + 1);
-         begin
-            if Left /= "" then
-               return Left;
-            end if;
-         end;
-         return Check (Natural (N.Offset), Depth + 1);
-      end Check;
+      S : Mesh_State renames Obj.State.all;
    begin
       if S.Last_Node < 0 then
          return (if S.Last_Triangle < 0 then "" else "no nodes");
       end if;
       declare
-         Result : constant String := Check (0, 0);
+         --  The triangles are stored in leaf order, so triangle K is the
+         --  K-th item of the tree.
+         Items : Build_Item_Array (0 .. S.Last_Triangle);
       begin
-         if Result /= "" then
-            return Result;
-         elsif Next /= S.Last_Node + 1 then
-            return "unreachable nodes";
-         end if;
+         for K in Items'Range loop
+            Items (K).Index := Integer_32 (K);
+            Items (K).Box := Triangle_Box
+              (S.Positions (S.Triangles (K).A),
+               S.Positions (S.Triangles (K).B),
+               S.Positions (S.Triangles (K).C));
+            Items (K).Centre := Items (K).Box.Lo;
+         end loop;
+         return Flat_BVH.Check (S.Nodes (0 .. S.Last_Node), Items, Max_Leaf);
       end;
-      for K in Seen'Range loop
-         if not Seen (K) then
-            return "triangle" & K'Image & " in no leaf";
-         end if;
-      end loop;
-      return "";
    end Check_Structure;
 
 end M_Dart.Objects.Meshes;
