@@ -100,4 +100,21 @@ package body Image_Test_Support is
          end;
    end Expect_Format_Error;
 
+   procedure Expect_Decoded_Or_Refused (Data : Byte_Array; Mutation : Positive)
+   is
+   begin
+      declare
+         P : constant Picture := Decode (Data, "fz");
+      begin
+         Assert (Width (P) > 0, "mutation" & Mutation'Image
+                 & ": decoded an empty picture");
+      end;
+   exception
+      when Format_Error =>
+         null;
+      when E : others =>
+         Assert (False, "mutation" & Mutation'Image & ": "
+                 & Ada.Exceptions.Exception_Information (E));
+   end Expect_Decoded_Or_Refused;
+
 end Image_Test_Support;

@@ -49,4 +49,13 @@ package Image_Test_Support is
    --  Decoding Data must raise Format_Error naming the file and a byte
    --  offset, its message holding Words.
 
+   generic
+      type Picture (<>) is private;
+      with function Decode (Data : Byte_Array; Name : String) return Picture;
+      with function Width (P : Picture) return Natural is <>;
+   procedure Expect_Decoded_Or_Refused (Data : Byte_Array; Mutation : Positive);
+   --  The fuzz rule: decoding Data (a mutated file) gives a non-empty
+   --  picture or raises Format_Error; anything else fails the test, naming
+   --  the mutation and the exception.
+
 end Image_Test_Support;

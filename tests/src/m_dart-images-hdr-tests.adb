@@ -1,4 +1,3 @@
-with Ada.Exceptions;
 with Ada.Unchecked_Conversion;
 with Interfaces;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
@@ -293,6 +292,9 @@ package body M_Dart.Images.HDR.Tests is
       end loop;
    end Test_Bad_Files;
 
+   procedure Check_Mutation is
+     new Expect_Decoded_Or_Refused (Image, Decode);
+
    procedure Test_Fuzz (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       Source : Random_Source := Make (161803);
@@ -335,17 +337,7 @@ package body M_Dart.Images.HDR.Tests is
                      Last := I;
                end case;
             end loop;
-            declare
-               Img : constant Image := Decode (Data (1 .. Last), "fz");
-            begin
-               Assert (Img.Width > 0, "decoded an empty picture");
-            end;
-         exception
-            when Format_Error =>
-               null;
-            when E : others =>
-               Assert (False, "mutation" & Iteration'Image & ": "
-                       & Ada.Exceptions.Exception_Information (E));
+            Check_Mutation (Data (1 .. Last), Iteration);
          end;
       end loop;
    end Test_Fuzz;

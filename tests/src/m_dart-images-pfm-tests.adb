@@ -1,4 +1,3 @@
-with Ada.Exceptions;
 with Ada.Unchecked_Conversion;
 with Interfaces;         use Interfaces;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
@@ -207,6 +206,9 @@ package body M_Dart.Images.PFM.Tests is
       end loop;
    end Test_Bad_Files;
 
+   procedure Check_Mutation is
+     new Expect_Decoded_Or_Refused (Image, Decode);
+
    procedure Test_Fuzz (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       Source : Random_Source := Make (4711);
@@ -233,17 +235,7 @@ package body M_Dart.Images.PFM.Tests is
                Uniform (Source, 1.0, F64 (Last), U);
                Last := Offset (F64'Floor (U));
             end if;
-            declare
-               Img : constant Image := Decode (Data (1 .. Last), "fz");
-            begin
-               Assert (Img.Width > 0, "decoded an empty picture");
-            end;
-         exception
-            when Format_Error =>
-               null;
-            when E : others =>
-               Assert (False, "mutation" & Iteration'Image & ": "
-                       & Ada.Exceptions.Exception_Information (E));
+            Check_Mutation (Data (1 .. Last), Iteration);
          end;
       end loop;
    end Test_Fuzz;

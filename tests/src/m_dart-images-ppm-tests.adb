@@ -1,4 +1,3 @@
-with Ada.Exceptions;
 with Interfaces;         use Interfaces;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with Image_Test_Support; use Image_Test_Support;
@@ -222,6 +221,9 @@ package body M_Dart.Images.PPM.Tests is
                     "one byte short");
    end Test_Truncated;
 
+   procedure Check_Mutation is
+     new Expect_Decoded_Or_Refused (Byte_Raster, Decode);
+
    procedure Test_Fuzz (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       Source : Random_Source := Make (1234);
@@ -257,17 +259,7 @@ package body M_Dart.Images.PPM.Tests is
                      Last := I;
                end case;
             end loop;
-            declare
-               R : constant Byte_Raster := Decode (Data (1 .. Last), "fz");
-            begin
-               Assert (R.Width > 0, "decoded an empty picture");
-            end;
-         exception
-            when Format_Error =>
-               null;
-            when E : others =>
-               Assert (False, "mutation" & Iteration'Image & ": "
-                       & Ada.Exceptions.Exception_Information (E));
+            Check_Mutation (Data (1 .. Last), Iteration);
          end;
       end loop;
    end Test_Fuzz;
