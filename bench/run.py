@@ -466,6 +466,9 @@ def main():
                     help="seconds before a run is stopped")
     ap.add_argument("--scenes", default=",".join(ORDER),
                     help="comma-separated subset of " + ",".join(ORDER))
+    ap.add_argument("--scaling-spp", type=int, default=8,
+                    help="samples per pixel of the renders that measure the 2-thread"
+                         " speed-up (long enough to time: 1 spp lasts 0.1-0.3 s)")
     ap.add_argument("--no-peers", action="store_true", help="do not run POV-Ray nor Mitsuba")
     ap.add_argument("--no-install", action="store_true",
                     help="do not try to install POV-Ray or Mitsuba")
@@ -532,6 +535,30 @@ def main():
             results[name]["mdart"][threads] = t
             log(f"bench:   {fmt(t['wall'])} s wall, render {fmt(t.get('render_seconds'))} s,"
                 f" {t['rss'] / 2**20:.0f} MiB peak")
+
+    # Scaling: the 2-thread speed-up of the render time, measured on renders
+    # of --scaling-spp samples per pixel (at 1 spp a render lasts 0.1-0.3 s and
+    # the ratio moves by +-0.15 between runs of one binary).  1 and 2 threads
+    # alternate, the fastest render of each kept.
+    for sc in scenes:
+        name = sc["name"]
+        best = {1: None, 2: None}
+        for _ in range(max(args.reps, 1)):
+            for threads in (1, 2):
+                r = mdart_once(mdart, os.path.join(BENCH, f"{name}.mdart"), threads,
+                               feats, args.timeout, extra=("--spp", str(args.scaling_spp)))
+                if not ok(r):
+                    errors.append(f"mdart {name} --threads {threads} --spp"
+                                  f" {args.scaling_spp}: {failure_text(r)}")
+                    break
+                rs = times_of(r).get("render_seconds")
+                if rs and (best[threads] is None or rs < best[threads]):
+                    best[threads] = rs
+        results[name]["scaling"] = {"spp": args.scaling_spp, "render_1": best[1],
+                                    "render_2": best[2]}
+        if best[1] and best[2]:
+            log(f"bench: scaling {name} at {args.scaling_spp} spp: {best[1]:.3f} s /"
+                f" {best[2]:.3f} s = {best[1] / best[2]:.2f}")
 
     # The peers.
     peers = {"povray": None, "mitsuba": None}
@@ -663,9 +690,9 @@ def main():
                "no build time (mdart render --stats not there yet)")
     speedups, worst = [], None
     for name in results:
-        a, b = m(name, 1), m(name, 2)
-        if a.get("render_seconds") and b.get("render_seconds"):
-            s = a["render_seconds"] / b["render_seconds"]
+        sc = results[name].get("scaling", {})
+        if sc.get("render_1") and sc.get("render_2"):
+            s = sc["render_1"] / sc["render_2"]
             speedups.append(f"{name} {s:.2f}")
             worst = s if worst is None else min(worst, s)
     if worst is None:
@@ -673,7 +700,8 @@ def main():
     else:
         target("2 threads ≥ 1.85 × 1 thread, every scene (render time)",
                "PASS" if worst >= 1.85 and len(speedups) == len(results) else "FAIL",
-               ", ".join(speedups))
+               ", ".join(speedups) + f" (renders of {args.scaling_spp} spp, best of"
+               f" {max(args.reps, 1)})")
     if "rss" in big:
         tri = results["disp_1e6"]["scene"]["triangles"]
         bpt = big["rss"] / tri
@@ -718,8 +746,9 @@ def main():
             build = b.get("build_seconds")
         else:
             load, build = b.get("load_build_seconds"), None
-        sp = a["render_seconds"] / b["render_seconds"] if a.get("render_seconds") and \
-            b.get("render_seconds") else None
+        scl = res.get("scaling", {})
+        sp = scl["render_1"] / scl["render_2"] if scl.get("render_1") and \
+            scl.get("render_2") else None
         spw = a["wall"] / b["wall"]
         bpt = b["rss"] / sc["triangles"] if sc["triangles"] else None
         net = (b["rss"] - baseline_rss) / sc["triangles"] \
@@ -734,7 +763,8 @@ def main():
             fmt(net, 3) if net is not None else "–"])
     load_head = "load s" if feats["stats"] else "load+build s"
     table1 = md_table(["scene", "size", load_head, "build s", "render 1T s", "render 2T s",
-                       "Mrays/s 1T", "Mrays/s 2T", "speed-up render", "speed-up wall",
+                       "Mrays/s 1T", "Mrays/s 2T",
+                       f"speed-up render ({args.scaling_spp} spp)", "speed-up wall",
                        "peak MiB", "bytes/tri", "net bytes/tri"], rows1)
     rows2 = []
     for name, res in results.items():
