@@ -61,7 +61,7 @@ package body M_Dart.Lights.Sampling is
 
    function Emission_Of (M : Materials.Material) return Emission is
      ((if M.Kind = Materials.Emissive then M.Color * M.Strength else Black),
-      M.Two_Sided);
+      M.Two_Sided, False);
 
    function Emitted
      (M : Materials.Material; Geometric_Normal : Normal3D;
@@ -301,7 +301,30 @@ package body M_Dart.Lights.Sampling is
       --  Z0 <= 0.
       B0, B1, K      : LARGE_FLOAT;
       Solid_Angle    : LARGE_FLOAT;
+      --  0 where the rectangle is to be sampled by area instead
+      --  (Spherical_Pays).
    end record;
+
+   function Spherical_Pays (S : Spherical_Rectangle) return Boolean is
+      function Nearest (Lo, Hi : LARGE_FLOAT) return LARGE_FLOAT is
+        (if Lo > 0.0 then Lo elsif Hi < 0.0 then -Hi else 0.0);
+      Z2 : constant LARGE_FLOAT := S.Z0 * S.Z0;
+      Near_X : constant LARGE_FLOAT := Nearest (S.X0, S.X1);
+      Near_Y : constant LARGE_FLOAT := Nearest (S.Y0, S.Y1);
+      Near2 : constant LARGE_FLOAT := Z2 + Near_X * Near_X + Near_Y * Near_Y;
+      Far2  : constant LARGE_FLOAT :=
+        Z2 + LARGE_FLOAT'Max (S.X0 * S.X0, S.X1 * S.X1)
+           + LARGE_FLOAT'Max (S.Y0 * S.Y0, S.Y1 * S.Y1);
+   begin
+      return Far2 > Spherical_Spread * Near2;
+   end Spherical_Pays;
+   --  Whether the rectangle S (its frame set, Z0 /= 0) is near enough to
+   --  the reference point for sampling by solid angle to pay for its four
+   --  arc cosines: the density by area, per steradian, is d³ / (|Z0| A)
+   --  at distance d, so it varies over the rectangle by (Far / Near)³,
+   --  with Near and Far bounds of the nearest and farthest distances.
+   --  Where that is at most Spherical_Spread ** 1.5 the two densities
+   --  differ little and sampling by area costs a fraction.
 
    function Setup (Pt : Part; P : Point3D) return Spherical_Rectangle is
       L1 : constant LARGE_FLOAT := Length (Pt.Edge1);
@@ -324,7 +347,7 @@ package body M_Dart.Lights.Sampling is
       end if;
       S.X1 := S.X0 + L1;
       S.Y1 := S.Y0 + L2;
-      if S.Z0 = 0.0 then
+      if S.Z0 = 0.0 or else not Spherical_Pays (S) then
          S.Solid_Angle := 0.0;
          S.B0 := 0.0;
          S.B1 := 0.0;
@@ -386,6 +409,7 @@ package body M_Dart.Lights.Sampling is
 
    function Rectangle_Solid_Angle (Pt : Part; P : Point3D)
      return LARGE_FLOAT is (Setup (Pt, P).Solid_Angle);
+   --  The solid angle of Pt at P, 0 where it is sampled by area.
 
    -------------------
    -- Sphere's cone --
@@ -563,7 +587,8 @@ package body M_Dart.Lights.Sampling is
                     Normal   => Normal_Y,
                     Li       => Set.Parts (Index).Light.Radiance,
                     Pdf      => Pdf,
-                    Is_Delta => False);
+                    Is_Delta => False,
+                    Textured => Set.Parts (Index).Light.Textured);
          Found := not Is_Black (Result.Li);
       end;
    end Sample_Area;
@@ -596,7 +621,8 @@ package body M_Dart.Lights.Sampling is
                           Normal   => To_Normal (-I.Direction),
                           Li       => I.Irradiance,
                           Pdf      => 1.0,
-                          Is_Delta => True);
+                          Is_Delta => True,
+                          Textured => False);
                Found := True;
             end;
          when Environment_Light =>
@@ -617,7 +643,8 @@ package body M_Dart.Lights.Sampling is
                           Normal   => To_Normal (-Direction),
                           Li       => Radiance,
                           Pdf      => Pdf,
-                          Is_Delta => False);
+                          Is_Delta => False,
+                          Textured => False);
                Found := True;
             end;
          when Area_Light =>

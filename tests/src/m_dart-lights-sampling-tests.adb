@@ -89,7 +89,7 @@ package body M_Dart.Lights.Sampling.Tests is
    --  call.
 
    function Gray_Emission (L : LARGE_FLOAT; Two_Sided : Boolean := False)
-     return Emission is ((Gray (L), Two_Sided));
+     return Emission is ((Gray (L), Two_Sided, False));
 
    -------------
    -- Spheres --
@@ -256,7 +256,10 @@ package body M_Dart.Lights.Sampling.Tests is
       pragma Unreferenced (T);
       A      : constant LARGE_FLOAT := 0.6;
       B      : constant LARGE_FLOAT := 0.4;
-      H      : constant LARGE_FLOAT := 1.5;
+      H      : constant LARGE_FLOAT := 0.4;
+      --  Near: the squared distances to the nearest and farthest points
+      --  differ by more than Spherical_Spread, so it is sampled by solid
+      --  angle.
       L      : constant LARGE_FLOAT := 3.0;
       Corner : constant Point3D := P3 (-A, H, -B);
       E1     : constant Vector3D := V3 (2.0 * A, 0.0, 0.0);
@@ -292,6 +295,10 @@ package body M_Dart.Lights.Sampling.Tests is
                    1.0E-9, "solid angle from below the centre");
       Assert_Near (1.0 / Area_Pdf (Set, 1, Q, Centre, Down, False), Omega,
                    1.0E-9, "solid angle off the centre");
+      Assert_Near (Area_Pdf (Set, 1, P3 (0.0, H - 5.0, 0.0), Centre, Down,
+                             False),
+                   25.0 / (4.0 * A * B), 1.0E-9,
+                   "far below the centre: by area, d² / (cos A)");
 
       for K in 1 .. Draws loop
          Uniform (Source, 0.0, 1.0, U);
