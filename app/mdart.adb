@@ -1,6 +1,7 @@
 with Ada.Command_Line;
 with Ada.Text_IO;
 with M_Dart;
+with Mdart_Cluster;
 with Mdart_Commands;
 with Mdart_Demo;
 
@@ -13,7 +14,8 @@ with Mdart_Demo;
 --     mdart --version             the version
 --
 --  Exit status: 0 success, 1 bad input or failed output, 2 bad use of the
---  command line.
+--  command line, 130 a render interrupted (SIGINT, SIGTERM, the preview
+--  window closed).
 
 procedure Mdart is
    use Ada.Command_Line;
@@ -23,6 +25,9 @@ procedure Mdart is
      "usage: mdart render [SCENE.mdart] [-o FILE] [--resolution WxH]"
      & " [options]" & ASCII.LF
      & "       mdart check SCENE.mdart" & ASCII.LF
+     & "       mdart merge -o PICTURE PART.mdpart..." & ASCII.LF
+     & "       mdart submit SCENE.mdart --engine slurm --tasks N [options]"
+     & ASCII.LF
      & "       mdart demo sampling [-o DIR] [--size N]" & ASCII.LF
      & "       mdart --help | --version";
 begin
@@ -47,6 +52,10 @@ begin
                    & " a picture (.png .ppm .pfm .hdr)");
          Put_Line ("  check     parse and validate a scene file and print a"
                    & " summary, without rendering");
+         Put_Line ("  merge     put partial renders (render --tile,"
+                   & " --region) together into the picture");
+         Put_Line ("  submit    render on a Slurm cluster: a job array of"
+                   & " tiles and a merge job");
          Put_Line ("  demo      write the pictures of a chapter of the book"
                    & " (sampling: chapter 9)");
          New_Line;
@@ -56,6 +65,10 @@ begin
          Put_Line ("mdart " & M_Dart.Version);
       elsif Command = "render" then
          Set_Exit_Status (Exit_Status (Mdart_Commands.Render));
+      elsif Command = "merge" then
+         Set_Exit_Status (Exit_Status (Mdart_Cluster.Merge));
+      elsif Command = "submit" then
+         Set_Exit_Status (Exit_Status (Mdart_Cluster.Submit));
       elsif Command = "check" then
          Set_Exit_Status (Exit_Status (Mdart_Commands.Check));
       elsif Command = "demo" then

@@ -6,6 +6,7 @@ with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
+with Interfaces;
 with Interfaces.C;
 with GNATCOLL.JSON;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
@@ -13,6 +14,8 @@ with GNATCOLL.Strings;     use GNATCOLL.Strings;
 with M_Dart.Acceleration;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
+with M_Dart.Graphics.Live_Canvases;
+with M_Dart.Graphics.Image_Canvases;
 with M_Dart.Images;
 with M_Dart.Images.PFM;
 with M_Dart.Integrators;
@@ -21,12 +24,19 @@ with M_Dart.Materials;
 with M_Dart.Mesh_Files;
 with M_Dart.Objects.Meshes;
 with M_Dart.Random;
+with M_Dart.Radiosity.Files;
+with M_Dart.Radiosity.Solvers;
 with M_Dart.Rendering;
+with M_Dart.Rendering.Control;
+with M_Dart.Rendering.Parts;
 with M_Dart.Samplers;
 with M_Dart.Scene_Files;
 with M_Dart.Scenes;
+with M_Dart.Scenes.Lighting;
 with M_Dart.Sphere_Tracer;
 with M_Dart.StdTypes;       use M_Dart.StdTypes;
+with Mdart_Live;
+with Output_Safety;
 with Process_Info;
 with Scene_Summary;
 
@@ -239,6 +249,128 @@ package body Mdart_Commands is
    function Trim (N : Long_Long_Integer) return String is
      (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
 
+   type Frame_Range is record
+      Given       : Boolean := False;
+      First, Last : Natural := 0;
+   end record;
+   --  --frames A..B.
+
+   function To_Frames (Text : String) return Frame_Range is
+      Dots : constant Natural := Ada.Strings.Fixed.Index (Text, "..");
+   begin
+      if Dots = 0 then
+         raise Constraint_Error;
+      end if;
+      declare
+         A : constant Natural := Natural'Value (Text (Text'First .. Dots - 1));
+         B : constant Natural := Natural'Value (Text (Dots + 2 .. Text'Last));
+      begin
+         if B < A or else B - A >= 1_000_000 then
+            raise Constraint_Error;
+         end if;
+         return (True, A, B);
+      end;
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected a frame range A..B (whole"
+           & " numbers, A <= B), e.g. 0..47, got '" & Text & "'";
+   end To_Frames;
+
+   type Clock_Option is record
+      Given : Boolean := False;
+      Value : LARGE_FLOAT := 0.0;
+   end record;
+   --  --clock X.
+
+   function To_Clock (Text : String) return Clock_Option is
+      Slash : constant Natural := Ada.Strings.Fixed.Index (Text, "/");
+      Value : LARGE_FLOAT;
+   begin
+      if Slash > 0 then
+         Value := LARGE_FLOAT (Natural'Value (Text (Text'First .. Slash - 1)))
+           / LARGE_FLOAT (Positive'Value (Text (Slash + 1 .. Text'Last)));
+      else
+         Value := LARGE_FLOAT'Value (Text);
+      end if;
+      if not (Value in 0.0 .. 1.0) then
+         raise Constraint_Error;
+      end if;
+      return (True, Value);
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected a clock between 0 and 1 (a"
+           & " number or a fraction P/Q), got '" & Text & "'";
+   end To_Clock;
+
+   type Tile_Option is record
+      Given        : Boolean := False;
+      Index, Count : Natural := 0;
+   end record;
+   --  --tile K/N.
+
+   function To_Tile (Text : String) return Tile_Option is
+      Slash : constant Natural := Ada.Strings.Fixed.Index (Text, "/");
+   begin
+      if Slash = 0 then
+         raise Constraint_Error;
+      end if;
+      declare
+         K : constant Natural :=
+           Natural'Value (Text (Text'First .. Slash - 1));
+         N : constant Positive := Positive'Value (Text (Slash + 1 .. Text'Last));
+      begin
+         if K >= N then
+            raise Constraint_Error;
+         end if;
+         return (True, K, N);
+      end;
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected a tile K/N with 0 <= K < N,"
+           & " e.g. 0/4, got '" & Text & "'";
+   end To_Tile;
+
+   type Region_Option is record
+      Given  : Boolean := False;
+      Region : M_Dart.Rendering.Pixel_Region;
+   end record;
+   --  --region X0,Y0,X1,Y1.
+
+   function To_Region (Text : String) return Region_Option is
+      Values : array (1 .. 4) of Natural := [others => 0];
+      Start  : Positive := Text'First;
+      Got    : Natural := 0;
+   begin
+      for I in Text'First .. Text'Last + 1 loop
+         if I > Text'Last or else Text (I) = ',' then
+            Got := Got + 1;
+            Values (Got) := Natural'Value (Text (Start .. I - 1));
+            Start := I + 1;
+         end if;
+      end loop;
+      if Got /= 4 or else Values (1) >= Values (3)
+        or else Values (2) >= Values (4)
+      then
+         raise Constraint_Error;
+      end if;
+      return (True, (Values (1), Values (2), Values (3), Values (4)));
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected a region X0,Y0,X1,Y1 in"
+           & " pixels (X1 > X0, Y1 > Y0, X1 and Y1 exclusive), got '"
+           & Text & "'";
+   end To_Region;
+
+   function To_Preview_Option (Text : String) return Mdart_Live.Preview_Kind
+   is
+   begin
+      return Mdart_Live.To_Preview (Text);
+   exception
+      when Constraint_Error =>
+         raise Opt_Parse_Error with "expected --preview, --preview window or"
+           & " --preview terminal, got '" & Text & "'";
+   end To_Preview_Option;
+
    package Render_Options is
       Parser : Argument_Parser := Create_Argument_Parser
         (Help         => "Render a scene file (docs/scene-format.md) to a"
@@ -325,6 +457,70 @@ package body Mdart_Commands is
          & " and so on beside the picture",
          M_Dart.Rendering.AOV_Selection, Convert => To_AOVs,
          Default_Val => M_Dart.Rendering.No_AOVs);
+
+      package Frames is new Parse_Option
+        (Parser, "", "--frames", "render the frames A..B of an animation,"
+         & " one picture each, the scene read again per frame with clock ="
+         & " (k - A) / (B - A) and frame = k; -o needs a %0Nd (or %d) for"
+         & " the frame number, e.g. drip_%04d.png",
+         Frame_Range, Convert => To_Frames, Default_Val => (others => <>));
+
+      package Only_Frame is new Parse_Option
+        (Parser, "", "--frame", "with --frames A..B: render only frame K"
+         & " of the range (with its clock, (K - A) / (B - A)); what a"
+         & " cluster task does",
+         Integer, Convert => To_Seed, Default_Val => -1);
+
+      package Clock is new Parse_Option
+        (Parser, "", "--clock", "render one frame at this clock (0 .. 1,"
+         & " a number or a fraction P/Q)",
+         Clock_Option, Convert => To_Clock, Default_Val => (others => <>));
+
+      package Tile is new Parse_Option
+        (Parser, "", "--tile", "render only tile K of N (from 0; bands of"
+         & " whole rows) and write a partial render (MDPART) for mdart"
+         & " merge",
+         Tile_Option, Convert => To_Tile, Default_Val => (others => <>));
+
+      package Region is new Parse_Option
+        (Parser, "", "--region", "render only the pixels X0,Y0,X1,Y1 (X1"
+         & " and Y1 exclusive) and write a partial render (MDPART)",
+         Region_Option, Convert => To_Region,
+         Default_Val => (others => <>));
+
+      package Preview is new Parse_Option
+        (Parser, "", "--preview", "show the picture as it renders: window"
+         & " (the default; GtkAda) or terminal (24-bit color characters);"
+         & " closing the window stops the render like Ctrl-C",
+         Mdart_Live.Preview_Kind, Convert => To_Preview_Option,
+         Default_Val => Mdart_Live.No_Preview);
+
+      package Preview_Hold is new Parse_Option
+        (Parser, "", "--preview-hold", "keep the preview window this many"
+         & " seconds after the render (less if it is closed)",
+         Duration, Convert => To_Time_Limit, Default_Val => 0.0);
+
+      package Checkpoint is new Parse_Option
+        (Parser, "", "--checkpoint", "every this many seconds, rewrite the"
+         & " picture with what is rendered so far; keep the sums in"
+         & " OUTPUT.mdstate (at pass ends and on Ctrl-C) for --resume",
+         Duration, Convert => To_Time_Limit, Default_Val => 0.0);
+
+      package Resume is new Parse_Flag
+        (Parser, "", "--resume", "continue the interrupted render of"
+         & " OUTPUT.mdstate (same scene and options): the picture is the"
+         & " uninterrupted render's, bit for bit");
+
+      package Save_Radiosity is new Parse_Option
+        (Parser, "", "--save-radiosity", "integrator radiosity: write the"
+         & " solved radiosity system to this file",
+         Unbounded_String, Default_Val => Null_Unbounded_String);
+
+      package Load_Radiosity is new Parse_Option
+        (Parser, "", "--load-radiosity", "integrator radiosity: render"
+         & " with the solution in this file instead of solving (refused"
+         & " if it belongs to another scene)",
+         Unbounded_String, Default_Val => Null_Unbounded_String);
    end Render_Options;
 
    package Check_Options is
@@ -339,12 +535,29 @@ package body Mdart_Commands is
 
    function Arguments_After_Command return XString_Array is
       use Ada.Command_Line;
+      Result : XString_Array (1 .. Argument_Count - 1);
+      Last   : Natural := 0;
+      I      : Positive := 2;
    begin
-      return Result : XString_Array (1 .. Argument_Count - 1) do
-         for I in Result'Range loop
-            Result (I) := GNATCOLL.Strings.To_XString (Argument (I + 1));
-         end loop;
-      end return;
+      while I <= Argument_Count loop
+         Last := Last + 1;
+         Result (Last) := GNATCOLL.Strings.To_XString (Argument (I));
+         if Argument (I) = "--preview" then
+            --  `--preview` alone is `--preview window`.
+            if I < Argument_Count
+              and then Argument (I + 1) in "window" | "terminal"
+            then
+               Result (Last) := GNATCOLL.Strings.To_XString
+                 ("--preview=" & Argument (I + 1));
+               I := I + 1;
+            else
+               Result (Last) := GNATCOLL.Strings.To_XString
+                 ("--preview=window");
+            end if;
+         end if;
+         I := I + 1;
+      end loop;
+      return Result (1 .. Last);
    end Arguments_After_Command;
 
    function Parse
@@ -447,7 +660,11 @@ package body Mdart_Commands is
         & Seconds_Text (R.Build_Seconds) & " s (meshes "
         & Seconds_Text (R.Mesh_Build_Seconds) & " s), render "
         & Seconds_Text (R.Render_Seconds) & " s, write "
-        & Seconds_Text (R.Write_Seconds) & " s, total "
+        & Seconds_Text (R.Write_Seconds) & " s, "
+        & (if R.Stats.Radiosity_Solve > 0.0
+           then "radiosity solve " & Seconds_Text (R.Stats.Radiosity_Solve)
+                & " s, "
+           else "") & "total "
         & Seconds_Text (R.Total_Seconds) & " s" & ASCII.LF
         & "  rays: " & Trim (Rays.Camera) & " camera, "
         & Trim (Rays.Shadow) & " shadow, " & Trim (Rays.Secondary)
@@ -582,8 +799,300 @@ package body Mdart_Commands is
       return 0;
    end Render_Default;
 
+   function Frame_Path (Pattern : String; Frame : Natural) return String is
+      Percent : constant Natural := Ada.Strings.Fixed.Index (Pattern, "%");
+      Last    : Natural := Percent + 1;
+   begin
+      if Percent = 0 then
+         return "";
+      end if;
+      while Last <= Pattern'Last and then Pattern (Last) in '0' .. '9' loop
+         Last := Last + 1;
+      end loop;
+      if Last > Pattern'Last or else Pattern (Last) /= 'd'
+        or else Last - Percent > 4
+      then
+         return "";
+      end if;
+      declare
+         Width  : constant Natural :=
+           (if Last = Percent + 1 then 0
+            else Natural'Value (Pattern (Percent + 1 .. Last - 1)));
+         Number : constant String := Trim (Long_Long_Integer (Frame));
+         Zeros  : constant String (1 .. Natural'Max (0, Width - Number'Length))
+           := [others => '0'];
+      begin
+         return Pattern (Pattern'First .. Percent - 1) & Zeros & Number
+           & Pattern (Last + 1 .. Pattern'Last);
+      end;
+   end Frame_Path;
+   --  Pattern with its first %d or %0Nd (N < 100) replaced by Frame; ""
+   --  when it has none.
+
+   function Bytes_Text (Data : M_Dart.Images.Byte_Array) return String is
+      use type Ada.Streams.Stream_Element_Offset;
+   begin
+      return S : String (1 .. Data'Length) do
+         for I in S'Range loop
+            S (I) := Character'Val
+              (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
+         end loop;
+      end return;
+   end Bytes_Text;
+
+   function Render_Part
+     (Parsed     : Parsed_Arguments;
+      Scene_Path : String;
+      Time       : M_Dart.Scene_Files.Animation_Time;
+      Path_Given : Boolean;
+      W          : in out M_Dart.Scenes.World) return Status
+   is
+      use Render_Options;
+      use M_Dart;
+      package Parts renames Rendering.Parts;
+      Width  : constant Positive := W.Settings.Width;
+      Height : constant Positive := W.Settings.Height;
+      T      : constant Tile_Option := Tile.Get (Parsed);
+      R      : Rendering.Pixel_Region;
+   begin
+      if T.Given and then Region.Get (Parsed).Given then
+         Print_Error ("mdart render: --tile or --region, not both");
+         return 2;
+      elsif Time_Limit.Get (Parsed) > 0.0
+        or else (for some A of AOVs.Get (Parsed) => A)
+      then
+         Print_Error ("mdart render: a partial render (--tile, --region)"
+                      & " takes no --time-limit (its passes would depend on"
+                      & " the machine) and no --aov");
+         return 2;
+      end if;
+      if T.Given then
+         if T.Count > Height then
+            Print_Error ("mdart render: --tile" & T.Index'Image & "/"
+                         & Trim (Long_Long_Integer (T.Count))
+                         & ": more tiles than the" & Height'Image
+                         & " rows of the picture");
+            return 2;
+         end if;
+         R := Parts.Tile_Region ((T.Index, T.Count), Width, Height);
+      else
+         R := Region.Get (Parsed).Region;
+         if R.X1 > Width or else R.Y1 > Height then
+            Print_Error ("mdart render: --region" & R.X0'Image & ","
+                         & Trim (Long_Long_Integer (R.Y0)) & ","
+                         & Trim (Long_Long_Integer (R.X1)) & ","
+                         & Trim (Long_Long_Integer (R.Y1))
+                         & " is not inside the picture of"
+                         & Width'Image & "x"
+                         & Trim (Long_Long_Integer (Height)));
+            return 2;
+         end if;
+      end if;
+      declare
+         Output : constant String := To_String (W.Settings.Output);
+         Dot    : constant Natural :=
+           Ada.Strings.Fixed.Index (Output, ".", Ada.Strings.Backward);
+         Stem   : constant String :=
+           (if Dot > Ada.Strings.Fixed.Index (Output, "/", Ada.Strings.Backward)
+              + 1
+            then Output (Output'First .. Dot - 1) else Output);
+         function Img (N : Natural) return String is
+           (Trim (Long_Long_Integer (N)));
+         Path   : constant String :=
+           (if Path_Given then Output
+            elsif T.Given
+            then Stem & "_tile_" & Img (T.Index) & "_of_" & Img (T.Count)
+                 & ".mdpart"
+            else Stem & "_region_" & Img (R.X0) & "_" & Img (R.Y0) & "_"
+                 & Img (R.X1) & "_" & Img (R.Y1) & ".mdpart");
+         Hashed : Scenes.Settings_Record := W.Settings;
+         Key    : Parts.Hash_Value;
+         Canvas : Graphics.Image_Canvases.Image_Canvas;
+         Stats  : Rendering.Statistics;
+         Unused : Rendering.AOV_Pictures;
+         Header : Parts.Part_Header;
+      begin
+         --  The hash: the scene file's bytes, then every setting after the
+         --  command line's overrides (but the output's name), the passes
+         --  and the animation time.
+         Hashed.Output := Null_Unbounded_String;
+         Key := Parts.Hash (Bytes_Text (Images.Read_File (Scene_Path)));
+         Key := Parts.Hash (Hashed'Image, Key);
+         Key := Parts.Hash
+           ("passes=" & Passes.Get (Parsed)'Image & " clock="
+            & Time.Clock'Image & " frame=" & Time.Frame'Image, Key);
+         Canvas.Initialize (Width, Height);
+         Accelerate (W);
+         Rendering.Render
+           (W, Canvas, Stats,
+            (Time_Limit => 0.0, Passes => Passes.Get (Parsed)),
+            Rendering.No_AOVs, Unused, Threads.Get (Parsed),
+            Region => R);
+         Header :=
+           (Version    => To_Unbounded_String (M_Dart.Version),
+            Hash       => Key,
+            Width      => Width,
+            Height     => Height,
+            Region     => R,
+            Tile       => (if T.Given then (T.Index, T.Count) else (0, 0)),
+            Samples    => Stats.Samples_Per_Pixel,
+            Integrator => To_Unbounded_String
+                            (Ada.Characters.Handling.To_Lower
+                               (W.Settings.Integrator'Image)),
+            Sampler    => To_Unbounded_String
+                            (Ada.Characters.Handling.To_Lower
+                               (W.Settings.Sampler'Image)),
+            Seed       => Interfaces.Unsigned_64 (W.Settings.Seed),
+            Frame      => Time.Frame,
+            Display    => (Exposure => W.Settings.Exposure,
+                           Mapper   => W.Settings.Tone),
+            Scene      => To_Unbounded_String (Scene_Path));
+         Parts.Write (Path, Header, Canvas.Picture);
+         if not Quiet.Get (Parsed) then
+            Put_Line (Standard_Error, "mdart: wrote " & Path & " (region "
+                      & Img (R.X0) & "," & Img (R.Y0) & "," & Img (R.X1)
+                      & "," & Img (R.Y1) & " of" & Width'Image & "x"
+                      & Img (Height) & ", " & Img (Stats.Samples_Per_Pixel)
+                      & " spp, render " & Seconds_Text (Stats.Seconds)
+                      & " s)");
+         end if;
+      end;
+      return 0;
+   end Render_Part;
+   --  The partial render of --tile or --region of the loaded W, written
+   --  as an MDPART file (M_Dart.Rendering.Parts).
+
+   procedure Render_Watched
+     (Parsed     : Parsed_Arguments;
+      Scene_Path : String;
+      W          : M_Dart.Scenes.World;
+      Canvas     : in out M_Dart.Graphics.Live_Canvases.Live_Canvas;
+      Stats      : out M_Dart.Rendering.Statistics;
+      Auxiliary  : out M_Dart.Rendering.AOV_Pictures)
+   is
+      use Render_Options;
+      use M_Dart;
+      package Control renames Rendering.Control;
+      Path      : constant String := To_String (W.Settings.Output);
+      Resumable : constant Boolean :=
+        Checkpoint.Get (Parsed) > 0.0 or else Resume.Get (Parsed);
+      Plan      : Rendering.Pass_Plan :=
+        (Time_Limit => Time_Limit.Get (Parsed),
+         Passes     => Passes.Get (Parsed));
+   begin
+      Control.Reset;
+      Mdart_Live.Install_Handlers;
+      if Resumable then
+         if (for some A of AOVs.Get (Parsed) => A) then
+            raise Control.State_Error with "--checkpoint and --resume keep"
+              & " no auxiliary outputs: render them without --aov";
+         end if;
+         --  A resumable render is progressive (one pass of the scene's
+         --  samples if no --passes or --time-limit), so that it keeps its
+         --  sums.
+         if not Rendering.Is_Progressive (Plan) then
+            Plan.Passes := 1;
+         end if;
+         Control.Make_Resumable
+           (Mdart_Live.State_Path (Path),
+            Mdart_Live.Key
+              (Scene_Path, Mdart_Live.Settings_Words (Scene_Path)),
+            Checkpoint.Get (Parsed));
+         if Resume.Get (Parsed) then
+            Control.Load
+              (Mdart_Live.State_Path (Path),
+               Mdart_Live.Key
+                 (Scene_Path, Mdart_Live.Settings_Words (Scene_Path)));
+         end if;
+      end if;
+      Mdart_Live.Start_Viewers
+        (Canvas, Preview.Get (Parsed), Scene_Path, Checkpoint.Get (Parsed),
+         Path);
+      Rendering.Render
+        (W, Canvas, Stats, Plan, AOVs.Get (Parsed), Auxiliary,
+         Threads.Get (Parsed));
+      Mdart_Live.Stop_Checkpoints;
+   end Render_Watched;
+   --  Render W on Canvas with the previews, checkpoints, interruption and
+   --  resumption the options ask for (Mdart_Live); Control.Stop_Requested
+   --  afterwards when it was interrupted.
+
+   function Interrupted
+     (Parsed : Parsed_Arguments; Path : String) return Status
+   is
+      package Control renames M_Dart.Rendering.Control;
+   begin
+      Mdart_Live.Stop_Viewers (0.0);
+      Put_Line (Standard_Error, "mdart: interrupted: wrote the picture so"
+                & " far to " & Path
+                & (if Control.Saved
+                   then " and its state to " & Control.Path
+                        & " (continue with the same command and --resume)"
+                   elsif Control.Is_Resumable then ""
+                   else " (not resumable: render with --checkpoint SECONDS"
+                        & " to keep a state file)"));
+      pragma Unreferenced (Parsed);
+      return 130;
+   end Interrupted;
+   --  What the tool says and returns when a render was interrupted.
+
+   procedure Prepare_Radiosity
+     (Parsed : Parsed_Arguments; W : M_Dart.Scenes.World; Quiet : Boolean;
+      Solve_Time : out Duration)
+   is
+      use Render_Options;
+      use M_Dart;
+      use type Ada.Calendar.Time;
+      Save : constant String := To_String (Save_Radiosity.Get (Parsed));
+      Load : constant String := To_String (Load_Radiosity.Get (Parsed));
+      Start : constant Ada.Calendar.Time := Ada.Calendar.Clock;
+   begin
+      Solve_Time := 0.0;
+      if W.Settings.Integrator /= Scenes.Radiosity then
+         if Save /= "" or else Load /= "" then
+            Put_Line (Standard_Error, "mdart: warning: --save-radiosity and"
+                      & " --load-radiosity are for integrator radiosity:"
+                      & " ignored");
+         end if;
+         return;
+      end if;
+      if Load /= "" then
+         W.Radiosity.Solution := Scenes.Radiosity_Solution_Access
+           (M_Dart.Radiosity.Files.Load (W, Load));
+         if not Quiet then
+            Put_Line (Standard_Error, "mdart: radiosity solution read from "
+                      & Load & " (" & Trim (Long_Long_Integer
+                        (M_Dart.Radiosity.Patch_Count
+                           (M_Dart.Radiosity.Solvers.Solution_Of (W).all)))
+                      & " patches)");
+         end if;
+      else
+         --  Solved here, with progress, rather than quietly by Render.
+         Scenes.Lighting.Prepare (W);
+         M_Dart.Radiosity.Solvers.Ensure_Solved
+           (W, (if Quiet then null
+                else M_Dart.Radiosity.Solvers.To_Standard_Error'Access));
+         Solve_Time := Ada.Calendar.Clock - Start;
+      end if;
+      if Save /= "" then
+         M_Dart.Radiosity.Files.Save
+           (M_Dart.Radiosity.Solvers.Solution_Of (W).all, Save);
+         if not Quiet then
+            Put_Line (Standard_Error, "mdart: wrote " & Save);
+         end if;
+      end if;
+   end Prepare_Radiosity;
+   --  The radiosity solution of W for `integrator radiosity`: read from
+   --  --load-radiosity, else solved (progress on standard error unless
+   --  Quiet; Solve_Time: how long it took, else 0); written to
+   --  --save-radiosity.
+
    function Render_Scene
-     (Parsed : Parsed_Arguments; Scene_Path : String) return Status
+     (Parsed       : Parsed_Arguments;
+      Scene_Path   : String;
+      Time         : M_Dart.Scene_Files.Animation_Time :=
+        M_Dart.Scene_Files.Still;
+      Frame_Output : String := "") return Status
    is
       use Render_Options;
       use M_Dart;
@@ -596,7 +1105,7 @@ package body Mdart_Commands is
         Objects.Meshes.Total_Creation_Times;
       Loading       : Loading_Times;
    begin
-      Scene_Files.Load (Scene_Path, W);
+      Scene_Files.Load (Scene_Path, W, Time);
       Parse_Time := Ada.Calendar.Clock - Started;
       Loading := Split_Loading (Parse_Time, Loads_Before, Meshes_Before);
       Print_Warnings (W);
@@ -647,32 +1156,49 @@ package body Mdart_Commands is
                    & " integrator is not implemented yet: raycast is used");
       end if;
       Warn_About_Materials (W);
+      if Output_Safety.Size_Refusal (W.Settings.Width, W.Settings.Height)
+        /= ""
+      then
+         Print_Error (Output_Safety.Size_Refusal
+                        (W.Settings.Width, W.Settings.Height));
+         return 1;
+      end if;
+      if Frame_Output /= "" then
+         W.Settings.Output := To_Unbounded_String (Frame_Output);
+      end if;
+      if Tile.Get (Parsed).Given or else Region.Get (Parsed).Given then
+         return Render_Part
+           (Parsed, Scene_Path, Time,
+            Length (Output.Get (Parsed)) /= 0, W);
+      end if;
 
       declare
          Path       : constant String := To_String (W.Settings.Output);
-         Canvas     : Graphics.File_Canvases.File_Canvas;
+         Canvas     : Graphics.Live_Canvases.Live_Canvas;
          Stats      : Rendering.Statistics;
          Quiet_Run  : constant Boolean := Quiet.Get (Parsed);
          Build_Start : Ada.Calendar.Time;
          Build_Time : Duration;
          Write_Time : Duration;
+         Solve_Time : Duration;
       begin
          Canvas.Initialize
            (W.Settings.Width, W.Settings.Height, Path,
             Transform     => (Exposure => W.Settings.Exposure,
                               Mapper   => W.Settings.Tone),
-            Show_Progress => not Quiet_Run and then Stderr_Is_Terminal);
+            Show_Progress => not Quiet_Run and then Stderr_Is_Terminal
+                             and then Mdart_Live."/="
+                                        (Preview.Get (Parsed),
+                                         Mdart_Live.Terminal_Preview));
          Build_Start := Ada.Calendar.Clock;
          Accelerate (W);
          Build_Time := Ada.Calendar.Clock - Build_Start;
+         Prepare_Radiosity (Parsed, W, Quiet_Run, Solve_Time);
          declare
             Auxiliary : Rendering.AOV_Pictures;
          begin
-            Rendering.Render
-              (W, Canvas, Stats,
-               (Time_Limit => Time_Limit.Get (Parsed),
-                Passes     => Passes.Get (Parsed)),
-               AOVs.Get (Parsed), Auxiliary, Threads.Get (Parsed));
+            Render_Watched (Parsed, Scene_Path, W, Canvas, Stats, Auxiliary);
+            Stats.Radiosity_Solve := Stats.Radiosity_Solve + Solve_Time;
             for A in Rendering.AOV_Kind loop
                if AOVs.Get (Parsed) (A) then
                   Images.PFM.Write (Auxiliary (A), AOV_Path (Path, A));
@@ -682,6 +1208,10 @@ package body Mdart_Commands is
          Build_Start := Ada.Calendar.Clock;
          Canvas.Finish;
          Write_Time := Ada.Calendar.Clock - Build_Start;
+         if Rendering.Control.Stop_Requested then
+            return Interrupted (Parsed, Path);
+         end if;
+         Mdart_Live.Stop_Viewers (Preview_Hold.Get (Parsed));
          declare
             Report : constant Render_Report :=
               (Parse_Seconds  => Loading.Parse,
@@ -727,6 +1257,16 @@ package body Mdart_Commands is
             Print_Error ("mdart render: one scene at a time, got"
                          & Given'Length'Image);
             return 2;
+         elsif Output_Safety.Refusal
+           (To_String (Output.Get (Parsed)),
+            (if Given'Length = 1 then To_String (Given (Given'First))
+             else "")) /= ""
+         then
+            Print_Error (Output_Safety.Refusal
+              (To_String (Output.Get (Parsed)),
+               (if Given'Length = 1 then To_String (Given (Given'First))
+                else "")));
+            return 2;
          elsif Given'Length = 0
            and then (Time_Limit.Get (Parsed) > 0.0
                      or else Passes.Get (Parsed) > 0
@@ -735,19 +1275,94 @@ package body Mdart_Commands is
             Print_Error ("mdart render: --time-limit, --passes and --aov"
                          & " need a scene file");
             return 2;
+         elsif Given'Length = 0
+           and then (Frames.Get (Parsed).Given or else Clock.Get (Parsed).Given
+                     or else Tile.Get (Parsed).Given
+                     or else Region.Get (Parsed).Given)
+         then
+            Print_Error ("mdart render: --frames, --clock, --tile and"
+                         & " --region need a scene file");
+            return 2;
+         elsif Only_Frame.Get (Parsed) >= 0
+           and then not Frames.Get (Parsed).Given
+         then
+            Print_Error ("mdart render: --frame K needs --frames A..B");
+            return 2;
          elsif Given'Length = 0 then
             return Render_Default (Parsed);
+         elsif Frames.Get (Parsed).Given and then Clock.Get (Parsed).Given
+         then
+            Print_Error ("mdart render: --frames or --clock, not both");
+            return 2;
+         elsif Clock.Get (Parsed).Given then
+            return Render_Scene
+              (Parsed, To_String (Given (Given'First)),
+               (Clock => Clock.Get (Parsed).Value, Frame => 0));
+         elsif Frames.Get (Parsed).Given then
+            declare
+               F       : constant Frame_Range := Frames.Get (Parsed);
+               Pattern : constant String := To_String (Output.Get (Parsed));
+               Result  : Status := 0;
+            begin
+               if F.Last > F.First and then Only_Frame.Get (Parsed) < 0
+                 and then Frame_Path (Pattern, 0) = ""
+               then
+                  Print_Error ("mdart render: --frames" & F.First'Image
+                               & ".." & Trim (Long_Long_Integer (F.Last))
+                               & " writes one file per frame: -o needs a"
+                               & " %0Nd for the frame number, e.g. -o"
+                               & " drip_%04d.png");
+                  return 2;
+               end if;
+               if Only_Frame.Get (Parsed) >= 0
+                 and then Only_Frame.Get (Parsed) not in F.First .. F.Last
+               then
+                  Print_Error ("mdart render: --frame"
+                               & Only_Frame.Get (Parsed)'Image
+                               & " is not in --frames" & F.First'Image
+                               & ".." & Trim (Long_Long_Integer (F.Last)));
+                  return 2;
+               end if;
+               for K in F.First .. F.Last loop
+                  if Only_Frame.Get (Parsed) < 0
+                    or else Only_Frame.Get (Parsed) = K
+                  then
+                     Result := Render_Scene
+                       (Parsed, To_String (Given (Given'First)),
+                        (Clock =>
+                           (if F.Last = F.First then 0.0
+                            else LARGE_FLOAT (K - F.First)
+                                 / LARGE_FLOAT (F.Last - F.First)),
+                         Frame => K),
+                        Frame_Path (Pattern, K));
+                  end if;
+                  exit when Result /= 0;
+               end loop;
+               return Result;
+            end;
          else
             return Render_Scene (Parsed, To_String (Given (Given'First)));
          end if;
       end;
    exception
       when E : M_Dart.Images.Output_Error | M_Dart.Images.Format_Error =>
+         Mdart_Live.Stop_Viewers (0.0);
          Print_Error ("mdart: error: " & Ada.Exceptions.Exception_Message (E));
          return 1;
       when E : M_Dart.Scene_Files.Scene_Error =>
+         Mdart_Live.Stop_Viewers (0.0);
          Print_Error (Ada.Exceptions.Exception_Message (E));
          return 1;
+      when E : M_Dart.Rendering.Control.State_Error
+             | M_Dart.Radiosity.Files.Format_Error =>
+         Mdart_Live.Stop_Viewers (0.0);
+         Print_Error ("mdart: error: " & Ada.Exceptions.Exception_Message (E));
+         return 1;
+      when others =>
+         --  The preview's and checkpoints' tasks must not keep the program
+         --  alive, nor the terminal broken.
+         Mdart_Live.Stop_Viewers (0.0);
+         raise;
    end Render;
 
    function Check return Status is

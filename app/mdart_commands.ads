@@ -4,14 +4,16 @@
 
 package Mdart_Commands is
 
-   subtype Status is Integer range 0 .. 2;
+   subtype Status is Integer range 0 .. 130;
+   --  130: the render was interrupted (SIGINT, SIGTERM, preview closed).
 
    function Render return Status;
    --  mdart render [SCENE.mdart] [-o FILE] [--resolution WxH] [--spp N]
    --               [--seed N] [--integrator NAME] [--sampler KIND]
    --               [--threads N]
    --               [--tone-map clamp|reinhard|aces] [--exposure STOPS]
-   --               [--quiet]
+   --               [--quiet] [--preview [window|terminal]]
+   --               [--checkpoint SECONDS] [--resume]
    --  Without a scene, the built-in scene of book chapter 7.  Options
    --  override the scene's settings.
 

@@ -19,7 +19,17 @@ package body Scene_Summary is
    function Trim (N : Natural) return String is
      (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
 
+   function Fixed_Number (X : M_Dart.StdTypes.LARGE_FLOAT) return String
+     with Pre => abs X < 1.0E15;
+   --  X with three decimals.
+
    function Number (X : M_Dart.StdTypes.LARGE_FLOAT) return String is
+     (if abs X < 1.0E15 then Fixed_Number (X)
+      else Ada.Strings.Fixed.Trim (X'Image, Ada.Strings.Left));
+   --  X with three decimals; beyond 10^15 (a huge scene, fuzzed bounds)
+   --  in exponent form, as three decimals would overflow.
+
+   function Fixed_Number (X : M_Dart.StdTypes.LARGE_FLOAT) return String is
       Rounded : constant Long_Long_Integer :=
         Long_Long_Integer (X * 1000.0);
       Whole   : constant String :=
@@ -30,8 +40,7 @@ package body Scene_Summary is
    begin
       return (if Rounded < 0 then "-" else "") & Whole & "."
         & Part (Part'Last - 2 .. Part'Last);
-   end Number;
-   --  X with three decimals.
+   end Fixed_Number;
 
    function Point (P : M_Dart.Math3D.Point3D) return String is
      ("(" & Number (M_Dart.Math3D.GetX (P)) & ", "

@@ -1,10 +1,14 @@
 #!/usr/bin/env bash
 # Installs what M-DART needs to build and test, and only what is missing:
-# GNAT 12, gprbuild, AUnit, GNATCOLL (with its zlib coder) from Debian, and
-# python3 for the independent PNG check of the tests.  A second run is quick.
+# GNAT 12, gprbuild, AUnit, GNATCOLL (with its zlib coder) from Debian,
+# python3 for the independent PNG check of the tests, GtkAda for the preview
+# window (`--preview`; the Makefile builds app/mdart_gtk.gpr when it is
+# there), and for the preview tests Xvfb, x11-utils (xdpyinfo, xwininfo),
+# ImageMagick (import: screenshots) and tmux.  A second run is quick.
 set -euo pipefail
 
-packages=(gnat-12 gprbuild libaunit22-dev libgnatcoll21-dev libgnatcoll-zlib4-dev python3)
+packages=(gnat-12 gprbuild libaunit22-dev libgnatcoll21-dev libgnatcoll-zlib4-dev python3
+          libgtkada22-dev xvfb x11-utils imagemagick tmux)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

@@ -50,7 +50,8 @@ private with M_Dart.Lights.Environments;
 --  for a point light, 2 pi (1 - (cos a_in + cos a_out) / 2) I for a spot, pi
 --  R² E for a directional light and 4 pi² R² L_mean for the environment
 --  (R: the radius of the scene's bounding sphere), pi A L (twice that when
---  two-sided) for an area light; each times its color's luminance.
+--  two-sided) for an area light (L the mean of a textured emission); each
+--  times its color's luminance.
 --
 --  A set is built once when a scene is prepared (M_Dart.Scenes.Lighting:
 --  Clear, Add_* , Finish) and then only read: Sample, Sample_Light and the

@@ -290,6 +290,19 @@ package body M_Dart.Textures is
       end case;
    end Footprint_Texels;
 
+   function Has_Image (T : Table; Id : Texture_Id) return Boolean is
+   begin
+      if Id = No_Texture or else Id > Natural (T.Length) then
+         return False;
+      end if;
+      declare
+         Tex : constant Texture := T.Element (Id);
+      begin
+         return Tex.Kind = Image or else Has_Image (T, Tex.Child_1)
+           or else Has_Image (T, Tex.Child_2);
+      end;
+   end Has_Image;
+
    function Evaluate
      (T : Table; Id : Texture_Id; P : Point3D; UV : Point2D;
       F : Footprint := No_Footprint)
@@ -360,6 +373,20 @@ package body M_Dart.Textures is
             end;
       end case;
    end Evaluate;
+
+   function Mean (T : Table; Id : Texture_Id) return RGB_Color is
+      Tex : constant Texture := T.Element (Id);
+   begin
+      if Tex.Kind = Image then
+         return (if Level_Count (Tex.Pic) > 0
+                 then Level_Texel (Tex.Pic, Level_Count (Tex.Pic) - 1, 0, 0)
+                 else Black);
+      end if;
+      return 0.5 * ((if Tex.Child_1 = No_Texture then Tex.Color_1
+                     else Mean (T, Tex.Child_1))
+                    + (if Tex.Child_2 = No_Texture then Tex.Color_2
+                       else Mean (T, Tex.Child_2)));
+   end Mean;
 
    function Value
      (T : Table; Id : Texture_Id; P : Point3D; UV : Point2D)

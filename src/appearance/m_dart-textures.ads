@@ -201,6 +201,52 @@ package M_Dart.Textures is
    --  level of image textures.
    No_Footprint : constant Footprint := (others => 0.0);
 
+   type Ray_Cone is record
+      Width  : LARGE_FLOAT := 0.0;
+      --  The cone's width at the ray's origin, in scene units.
+      Spread : LARGE_FLOAT := 0.0;
+      --  The growth of that width per unit of distance along the ray (the
+      --  cone's full angle in radians, for small angles).
+   end record;
+   --  Ray cones (Akenine-Möller et al., "Texture Level of Detail
+   --  Strategies for Real-Time Ray Tracing", Ray Tracing Gems, 2019): the
+   --  beam of one pixel that a ray stands for, from the camera (Width =
+   --  Cameras.Pixel_Base, Spread = Cameras.Pixel_Spread) along every
+   --  bounce, so that a texture seen in a curved mirror or through glass
+   --  is filtered over the footprint of the pixel there.
+   No_Cone : constant Ray_Cone := (0.0, 0.0);
+
+   function Width_At (C : Ray_Cone; Distance : LARGE_FLOAT)
+      return LARGE_FLOAT is (C.Width + C.Spread * Distance);
+   --  The cone's width Distance (scene units) along its ray.
+
+   function Reflected_Cone
+     (C : Ray_Cone; Distance, Curvature : LARGE_FLOAT) return Ray_Cone is
+     ((Width  => Width_At (C, Distance),
+       Spread => C.Spread + 2.0 * Curvature * Width_At (C, Distance)));
+   --  The cone of the ray reflected where C's ray meets a surface of
+   --  (absolute) Curvature Distance along: its width there w, its spread
+   --  widened by 2 k w, the turn of the mirror direction across the
+   --  footprint (the normal turns by k w, the reflection by twice that).
+   --  Concave mirrors widen it too (conservative: blurs, never aliases).
+   --  The path tracer's glossy and diffuse bounces take this cone as well
+   --  (a lower bound of their true footprint).
+
+   function Refracted_Cone
+     (C : Ray_Cone; Distance, Curvature, Eta : LARGE_FLOAT) return Ray_Cone
+     is ((Width  => Width_At (C, Distance),
+          Spread => C.Spread
+                    + (if Eta > 0.0 then abs (1.0 - 1.0 / Eta) else 0.0)
+                      * Curvature * Width_At (C, Distance)));
+   --  The same for the ray refracted with relative index Eta: the
+   --  deviation of a refracted ray changes by (1 - 1 / Eta) times the turn
+   --  of the normal (paraxial), so the spread widens by |1 - 1 / Eta| k w
+   --  (an Eta <= 0, no refraction, widens nothing).
+
+   function Has_Image (T : Table; Id : Texture_Id) return Boolean;
+   --  Whether texture Id is or contains (as a child, at any depth) an image
+   --  texture, whose lookup needs a footprint; False for No_Texture.
+
    function Footprint_Texels
      (Tex : Texture; Q : Point3D; F : Footprint) return LARGE_FLOAT;
    --  F.Width in texels of Tex's picture (level 0, W × H), at
@@ -229,6 +275,14 @@ package M_Dart.Textures is
    --  footprint F filters trilinearly (Lookup_Level at Level_Of
    --  (Footprint_Texels)); without a footprint, or with the nearest
    --  filter, it reads level 0 (Lookup).  Nested textures get the same F.
+
+   function Mean (T : Table; Id : Texture_Id) return RGB_Color
+     with Pre => Id in 1 .. Natural (T.Length);
+   --  The texture's mean color over its surface, for the power of a
+   --  textured light: an image's is the last (1 × 1) level of its pyramid
+   --  (exact for power-of-two sizes); any other kind's is the mean of its
+   --  two colors (or nested textures' means): exact for the checkers,
+   --  approximate for the noise patterns and the gradient.
 
    function Value
      (T : Table; Id : Texture_Id; P : Point3D; UV : Point2D)

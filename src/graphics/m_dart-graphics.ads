@@ -1,4 +1,5 @@
 with M_Dart.Colors; use M_Dart.Colors;
+with M_Dart.Images;
 
 --  Book chapter 3, "A Simple Graphics Layer".
 --
@@ -27,6 +28,19 @@ package M_Dart.Graphics is
      (Target : in out Canvas; Done, Total : Natural) is abstract
      with Pre'Class => Done <= Total;
    --  Done of Total units of work (rows, tiles, passes) are finished.
+
+   procedure Show_Tile
+     (Target  : in out Canvas;
+      Picture : Images.Image;
+      X0, Y0  : Natural;
+      X1, Y1  : Natural) is null;
+   --  Pixels X0 .. X1, Y0 .. Y1 of Picture (linear radiance, the size of
+   --  the canvas) are the picture as rendered so far: a tile has just
+   --  finished, in the first pass or a later one.  Only for showing the
+   --  picture while it forms (Live_Canvases); Set_Pixel still gives every
+   --  final pixel.  Called by the renderer's worker tasks, several at once
+   --  for distinct tiles: a canvas that overrides it protects its own
+   --  state.  The null default ignores it.
 
    procedure Finish (Target : in out Canvas) is abstract;
    --  The picture is complete: show it, save it.  May raise the canvas's

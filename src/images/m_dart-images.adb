@@ -154,37 +154,75 @@ package body M_Dart.Images is
    end Read_File;
 
    procedure Write_File_Atomically (Path : String; Data : Byte_Array) is
-      use Ada.Streams.Stream_IO;
+      use GNAT.OS_Lib;
+      use type Ada.Streams.Stream_Element_Offset;
+      function Fsync (FD : File_Descriptor) return Integer
+        with Import, Convention => C, External_Name => "fsync";
       Pid  : constant String :=
-        Integer'Image (GNAT.OS_Lib.Pid_To_Integer
-                       (GNAT.OS_Lib.Current_Process_Id));
+        Integer'Image (Pid_To_Integer (Current_Process_Id));
       Temp : constant String := Path & ".part" & Pid (2 .. Pid'Last);
-      File : File_Type;
-      Renamed : Boolean;
+      Chunk : constant := 2 ** 26;
+      --  Bytes per write call (its count is an Integer).
+      FD   : File_Descriptor;
+      Next : Ada.Streams.Stream_Element_Offset := Data'First;
+      Ok, Closed, Renamed : Boolean := True;
    begin
-      begin
-         Create (File, Out_File, Temp);
-      exception
-         when Name_Error | Use_Error =>
-            raise Output_Error with Path & ": cannot create the file"
-              & " (does the folder exist and is it writable?)";
-      end;
-      begin
-         Write (File, Data);
-         Close (File);
-      exception
-         when others =>
-            if Is_Open (File) then
-               Close (File);
-            end if;
-            GNAT.OS_Lib.Delete_File (Temp, Renamed);
-            raise Output_Error with Path & ": write failed (disk full?)";
-      end;
-      GNAT.OS_Lib.Rename_File (Temp, Path, Renamed);
+      if Is_Directory (Path) then
+         raise Output_Error with Path & ": is a folder, not a file name";
+      end if;
+      FD := Create_File (Temp, Binary);
+      if FD = Invalid_FD then
+         raise Output_Error with Path & ": cannot create the file: "
+           & Errno_Message & " (does the folder exist and is it writable?)";
+      end if;
+      while Ok and then Next <= Data'Last loop
+         declare
+            Count : constant Integer := Integer
+              (Ada.Streams.Stream_Element_Offset'Min
+                 (Chunk, Data'Last - Next + 1));
+         begin
+            Ok := Write (FD, Data (Next)'Address, Count) = Count;
+            Next := Next + Ada.Streams.Stream_Element_Offset (Count);
+         end;
+      end loop;
+      --  On the disk before the rename, so that a crash or a power cut
+      --  leaves the old file or the new one, never a truncated one.
+      Ok := Ok and then Fsync (FD) = 0;
+      Close (FD, Closed);
+      if not (Ok and Closed) then
+         declare
+            Reason : constant String := Errno_Message;
+         begin
+            Delete_File (Temp, Renamed);
+            raise Output_Error with Path & ": write failed: " & Reason
+              & " (disk full?); any earlier file of that name is untouched";
+         end;
+      end if;
+      Rename_File (Temp, Path, Renamed);
       if not Renamed then
-         GNAT.OS_Lib.Delete_File (Temp, Renamed);
+         Delete_File (Temp, Renamed);
          raise Output_Error with Path & ": cannot replace the file";
       end if;
+      --  The rename itself is made durable by syncing the folder.
+      declare
+         Slash  : Natural := 0;
+         Folder : File_Descriptor;
+         Ignore : Integer;
+      begin
+         for I in reverse Path'Range loop
+            if Path (I) = '/' then
+               Slash := I;
+               exit;
+            end if;
+         end loop;
+         Folder := Open_Read
+           ((if Slash = 0 then "." elsif Slash = Path'First then "/"
+             else Path (Path'First .. Slash - 1)), Binary);
+         if Folder /= Invalid_FD then
+            Ignore := Fsync (Folder);
+            Close (Folder);
+         end if;
+      end;
    end Write_File_Atomically;
 
 end M_Dart.Images;

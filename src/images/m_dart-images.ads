@@ -111,9 +111,12 @@ package M_Dart.Images is
    --  when it cannot be read.
 
    procedure Write_File_Atomically (Path : String; Data : Byte_Array);
-   --  Write Data to a temporary file beside Path, then rename it to Path:
-   --  Path is written whole or not at all.  Output_Error on failure, with
-   --  the temporary file removed.
+   --  Write Data to a temporary file beside Path (Path & ".partPID"),
+   --  sync it to the disk (fsync), then rename it to Path and sync the
+   --  folder: Path is written whole or not at all, and an earlier file of
+   --  that name stays untouched when anything fails.  Output_Error on
+   --  failure (Path a folder, folder missing or unwritable, disk full),
+   --  with the temporary file removed.
 
 private
 

@@ -1,4 +1,5 @@
 with M_Dart.Materials;
+with M_Dart.Textures;
 with M_Dart.Integrators.Ray_Cast;
 with M_Dart.Integrators.Ambient_Occlusion;
 
@@ -70,6 +71,28 @@ package body M_Dart.Integrators.Area_Lighting is
          return Black;
       end if;
       Counters.Shadow := Counters.Shadow + 1;
+      if S.Textured then
+         --  The emission at the sampled point: the shadow ray goes on to
+         --  the light's surface, whose material gives it.
+         declare
+            Hit  : Hit_Record;
+            Li   : RGB_Color := S.Li;
+            --  The mean, should rounding let the ray slip past the light.
+         begin
+            if W.Root.Intersect
+                 (Shadow, 0.0,
+                  Limit + 4.0 * Ray_Cast.Offset (S.Point) + 1.0E-6 * Limit,
+                  Hit)
+            then
+               if Hit.T < Limit then
+                  return Black;
+               end if;
+               Li := Lights.Sampling.Emitted
+                 (Scenes.Material_At (W, Hit), Hit.Geometric_Normal, -S.Wi);
+            end if;
+            return F * Li * (abs GetZ (Wi) * Weight / S.Pdf);
+         end;
+      end if;
       if W.Root.Occluded (Shadow, 0.0, Limit) then
          return Black;
       end if;
@@ -90,6 +113,8 @@ package body M_Dart.Integrators.Area_Lighting is
       --  Of the medium the current ray travels in (inside glass).
       Bounces    : Natural := 0;
       --  Delta bounces so far.
+      Cone       : Textures.Ray_Cone := Scenes.Camera_Cone (W);
+      --  The ray cone of Current (image textures are filtered over it).
    begin
       Counters.Camera := Counters.Camera + 1;
       loop
@@ -112,7 +137,7 @@ package body M_Dart.Integrators.Area_Lighting is
 
             declare
                M  : constant Materials.Material :=
-                 Scenes.Material_At (W, Hit);
+                 Scenes.Material_At (W, Hit, Current, Cone);
                B  : constant BRDFs.BSDF := BRDFs.For_Material (M);
                P  : constant Point3D := Hit.Point;
                Ng : constant Normal3D :=
@@ -194,6 +219,14 @@ package body M_Dart.Integrators.Area_Lighting is
                      if Is_Black (Throughput) then
                         return Result;
                      end if;
+                     Cone :=
+                       (if BS.Transmission
+                        then Textures.Refracted_Cone
+                               (Cone, Hit.T * Length (Current.Direction),
+                                Hit.Curvature, BS.Eta)
+                        else Textures.Reflected_Cone
+                               (Cone, Hit.T * Length (Current.Direction),
+                                Hit.Curvature));
                      Current := Next;
                   else
                      declare

@@ -96,6 +96,11 @@ package M_Dart.Integrators.Area_Lighting is
    --  Frame, B's shading frame): f · Li · |cos theta| · weight / pdf when
    --  nothing shadows it (one shadow ray, Shadow_Ray, counted in
    --  Counters), black otherwise or when B reflects nothing that way.
+   --  For a textured light (S.Textured) the shadow ray goes on to the
+   --  light's surface (a little past S.Point) and Li is the emission of
+   --  the material it meets there (Scenes.Material_At: the texture's value
+   --  at that point); S.Li, the texture's mean, only if rounding lets it
+   --  slip past.
 
    function Power_Heuristic (F, G : LARGE_FLOAT) return LARGE_FLOAT is
      (if not (F > 0.0) then 0.0

@@ -4,6 +4,7 @@ with M_Dart.Integrators.Whitted;
 with M_Dart.Integrators.Area_Lighting;
 with M_Dart.Integrators.Ambient_Occlusion;
 with M_Dart.Integrators.Path_Tracing;
+with M_Dart.Radiosity.Display;
 
 package body M_Dart.Integrators.Dispatch is
 
@@ -13,19 +14,29 @@ package body M_Dart.Integrators.Dispatch is
       Sampler  : in out Samplers.Pixel_Sampler;
       Counters : in out Ray_Counters) return RGB_Color
    is
+      L : constant RGB_Color :=
+        (case W.Settings.Integrator is
+            when Scenes.Whitted =>
+               Whitted.Radiance (W, R, Sampler, Counters),
+            when Scenes.Area_Light =>
+               Area_Lighting.Radiance (W, R, Sampler, Counters),
+            when Scenes.Ambient_Occlusion =>
+               Ambient_Occlusion.Radiance (W, R, Sampler, Counters),
+            when Scenes.Path =>
+               Path_Tracing.Radiance (W, R, Sampler, Counters),
+            when Scenes.Radiosity =>
+               M_Dart.Radiosity.Display.Radiance (W, R, Sampler, Counters),
+            when others =>
+               Ray_Cast.Radiance (W, R, Sampler, Counters));
    begin
-      case W.Settings.Integrator is
-         when Scenes.Whitted =>
-            return Whitted.Radiance (W, R, Sampler, Counters);
-         when Scenes.Area_Light =>
-            return Area_Lighting.Radiance (W, R, Sampler, Counters);
-         when Scenes.Ambient_Occlusion =>
-            return Ambient_Occlusion.Radiance (W, R, Sampler, Counters);
-         when Scenes.Path =>
-            return Path_Tracing.Radiance (W, R, Sampler, Counters);
-         when others =>
-            return Ray_Cast.Radiance (W, R, Sampler, Counters);
-      end case;
+      --  No NaN or infinity reaches a picture, whatever the integrator:
+      --  such a sample is black and counted (the path tracer does the
+      --  same already, with its negative ones).
+      if not Is_Finite (L) then
+         Counters.Discarded := Counters.Discarded + 1;
+         return Black;
+      end if;
+      return L;
    end Radiance;
 
    function Material_Warning
@@ -40,6 +51,15 @@ package body M_Dart.Integrators.Dispatch is
          when Scenes.Whitted | Scenes.Area_Light | Scenes.Ambient_Occlusion
             | Scenes.Path =>
             return "";
+         when Scenes.Radiosity =>
+            --  Mirrors and glass are traced; the rest by its diffuse part.
+            if Kind in Matte | Emissive | Mirror | Glass then
+               return "";
+            else
+               return "the radiosity integrator shades " & Lower
+                 & " materials by their diffuse part (see M_Dart.Radiosity."
+                 & "Meshing)";
+            end if;
          when others =>
             --  Ray casting (the integrators not implemented yet use it).
             if Materials.Is_Shaded_Exactly (Kind) or else Kind = Emissive

@@ -19,6 +19,8 @@ package M_Dart.Integrators.Dispatch is
    --  Sampler (positioned on the current pixel sample, past the pixel and
    --  lens dimensions) and counting its rays in Counters.  Integrators not
    --  implemented yet fall back to ray casting (the scene loader warns).
+   --  Always finite: a NaN or infinite sample is replaced by black and
+   --  counted in Counters.Discarded.
 
    function Material_Warning
      (Integrator : Scenes.Integrator_Kind;

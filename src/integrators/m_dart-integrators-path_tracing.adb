@@ -2,6 +2,7 @@ with M_Dart.Math3D;     use M_Dart.Math3D;
 with M_Dart.Materials;
 with M_Dart.BRDFs;
 with M_Dart.Frames;
+with M_Dart.Textures;
 with M_Dart.Lights.Sampling;
 with M_Dart.Integrators.Ray_Cast;
 with M_Dart.Integrators.Area_Lighting;
@@ -59,6 +60,9 @@ package body M_Dart.Integrators.Path_Tracing is
       --  the 1 / eta² radiance scaling of refraction for Russian roulette.
       Absorption : RGB_Color := Black;
       --  Of the medium Current travels in (inside glass).
+      Cone       : Textures.Ray_Cone := Scenes.Camera_Cone (W);
+      --  The ray cone of Current (from the pixel, widened at each bounce),
+      --  over which image textures are filtered.
    begin
       Counters.Camera := Counters.Camera + 1;
       loop
@@ -91,10 +95,7 @@ package body M_Dart.Integrators.Path_Tracing is
 
             declare
                M  : constant Materials.Material :=
-                 (if Depth = 0 then Scenes.Material_At (W, Hit, Current)
-                  else Scenes.Material_At (W, Hit));
-               --  The camera ray's hit filters its image textures over
-               --  the pixel's footprint; later bounces read level 0.
+                 Scenes.Material_At (W, Hit, Current, Cone);
                B  : constant BRDFs.BSDF := BRDFs.For_Material (M);
                P  : constant Point3D := Hit.Point;
                Ng : constant Normal3D :=
@@ -191,6 +192,14 @@ package body M_Dart.Integrators.Path_Tracing is
                         then M.Absorption else Black);
                   end if;
                   Counters.Secondary := Counters.Secondary + 1;
+                  Cone :=
+                    (if BS.Transmission
+                     then Textures.Refracted_Cone
+                            (Cone, Hit.T * Length (Current.Direction),
+                             Hit.Curvature, BS.Eta)
+                     else Textures.Reflected_Cone
+                            (Cone, Hit.T * Length (Current.Direction),
+                             Hit.Curvature));
                   Current := Make_Ray
                     (P + Side (Hit.Geometric_Normal, Wi)
                        * Ray_Cast.Offset (P), Wi);

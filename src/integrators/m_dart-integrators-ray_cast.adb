@@ -185,7 +185,9 @@ package body M_Dart.Integrators.Ray_Cast is
       if W.Root.Intersect (R, 0.0, Infinity, Hit) then
          Scenes.Apply_Bump (W, Hit);
          return Shade (W, Hit, -Normalize (R.Direction), Sampler, Counters,
-                       Scenes.Pixel_Footprint (W, R, Hit));
+                       (if Scenes.Needs_Footprint (W, Hit)
+                        then Scenes.Pixel_Footprint (W, R, Hit)
+                        else Textures.No_Footprint));
       end if;
       return Escaped (W, Normalize (R.Direction));
    end Radiance;

@@ -3,6 +3,7 @@ with M_Dart.Math3D;    use M_Dart.Math3D;
 with M_Dart.Materials;
 with M_Dart.BRDFs;
 with M_Dart.Frames;
+with M_Dart.Textures;
 with M_Dart.Integrators.Ray_Cast;
 
 package body M_Dart.Integrators.Whitted is
@@ -15,12 +16,13 @@ package body M_Dart.Integrators.Whitted is
       Depth      : Natural;
       Throughput : LARGE_FLOAT;
       Medium     : RGB_Color;
+      Cone       : Textures.Ray_Cone;
       Sampler    : in out Samplers.Pixel_Sampler;
       Counters   : in out Ray_Counters) return RGB_Color;
    --  The radiance arriving along R (unit direction), R being a ray of
    --  the given Depth whose radiance reaches the eye multiplied by at most
    --  Throughput, travelling in a medium of absorption Medium per unit
-   --  length.
+   --  length, carrying the ray cone Cone (which filters image textures).
 
    function Shade
      (W          : Scenes.World;
@@ -29,12 +31,13 @@ package body M_Dart.Integrators.Whitted is
       Depth      : Natural;
       Throughput : LARGE_FLOAT;
       Medium     : RGB_Color;
+      Cone       : Textures.Ray_Cone;
       Sampler    : in out Samplers.Pixel_Sampler;
       Counters   : in out Ray_Counters) return RGB_Color
    is
       Towards_Eye : constant Vector3D := -R.Direction;
       Given       : constant Materials.Material :=
-        Scenes.Material_At (W, Hit);
+        Scenes.Material_At (W, Hit, R, Cone);
    begin
       if Given.Kind = Materials.Emissive then
          return Materials.Emitted
@@ -51,7 +54,10 @@ package body M_Dart.Integrators.Whitted is
                                     Counters);
          Reflected, Transmitted : BRDFs.Delta_Ray;
 
-         procedure Follow (D : BRDFs.Delta_Ray; Into : RGB_Color) is
+         procedure Follow
+           (D : BRDFs.Delta_Ray; Into : RGB_Color;
+            Next : Textures.Ray_Cone)
+         is
             Weight : constant LARGE_FLOAT :=
               Throughput * Max_Component (D.Weight);
          begin
@@ -70,20 +76,26 @@ package body M_Dart.Integrators.Whitted is
                                            + Side * Ray_Cast.Offset
                                                       (Hit.Point),
                                          Direction),
-                               Depth + 1, Weight, Into, Sampler, Counters);
+                               Depth + 1, Weight, Into, Next, Sampler,
+                               Counters);
                end;
             end if;
          end Follow;
          --  Add the radiance arriving along the delta lobe D, the new ray
-         --  travelling in a medium of absorption Into.
+         --  travelling in a medium of absorption Into with the cone Next.
       begin
          if Depth < W.Settings.Max_Depth then
             BRDFs.Delta_Rays
               (B, Frames.To_Local (Shading, Towards_Eye),
                Reflected, Transmitted);
-            Follow (Reflected, Medium);
+            Follow (Reflected, Medium,
+                    Textures.Reflected_Cone (Cone, Hit.T, Hit.Curvature));
             Follow (Transmitted,
-                    (if Entering (Hit, R) then Given.Absorption else Black));
+                    (if Entering (Hit, R) then Given.Absorption else Black),
+                    Textures.Refracted_Cone
+                      (Cone, Hit.T, Hit.Curvature,
+                       (if Entering (Hit, R) then Given.IOR
+                        else 1.0 / Given.IOR)));
          end if;
          return Result;
       end;
@@ -95,6 +107,7 @@ package body M_Dart.Integrators.Whitted is
       Depth      : Natural;
       Throughput : LARGE_FLOAT;
       Medium     : RGB_Color;
+      Cone       : Textures.Ray_Cone;
       Sampler    : in out Samplers.Pixel_Sampler;
       Counters   : in out Ray_Counters) return RGB_Color
    is
@@ -109,7 +122,8 @@ package body M_Dart.Integrators.Whitted is
       Scenes.Apply_Bump (W, Hit);
       declare
          L : constant RGB_Color :=
-           Shade (W, R, Hit, Depth, Throughput, Medium, Sampler, Counters);
+           Shade (W, R, Hit, Depth, Throughput, Medium, Cone, Sampler,
+                  Counters);
       begin
          if Is_Black (Medium) then
             return L;
@@ -126,7 +140,7 @@ package body M_Dart.Integrators.Whitted is
    begin
       Counters.Camera := Counters.Camera + 1;
       return Trace (W, Make_Ray (R.Origin, Normalize (R.Direction)), 0, 1.0,
-                    Black, Sampler, Counters);
+                    Black, Scenes.Camera_Cone (W), Sampler, Counters);
    end Radiance;
 
    function Radiance

@@ -85,7 +85,8 @@ package body M_Dart.Objects.Boxes is
                                  else Z_Axis);
       Coords : array (Axis) of LARGE_FLOAT :=
         [GetX (P), GetY (P), GetZ (P)];
-      N, U_Vector : array (Axis) of LARGE_FLOAT := [others => 0.0];
+      N, U_Vector, V_Vector : array (Axis) of LARGE_FLOAT :=
+        [others => 0.0];
 
       function Fraction (A : Axis) return LARGE_FLOAT is
         (LARGE_FLOAT'Max (0.0, LARGE_FLOAT'Min (1.0,
@@ -97,6 +98,7 @@ package body M_Dart.Objects.Boxes is
          else Get (Min, F.Normal_Axis));
       N (F.Normal_Axis) := (if F.High then 1.0 else -1.0);
       U_Vector (U_Axis) := Get (Max, U_Axis) - Get (Min, U_Axis);
+      V_Vector (V_Axis) := Get (Max, V_Axis) - Get (Min, V_Axis);
       return (T                => T,
               Point            => ConstructPoint3D
                 (Coords (X_Axis), Coords (Y_Axis), Coords (Z_Axis)),
@@ -111,6 +113,9 @@ package body M_Dart.Objects.Boxes is
                 (Fraction (U_Axis), Fraction (V_Axis)),
               DPDU             => ConstructVector3D
                 (U_Vector (X_Axis), U_Vector (Y_Axis), U_Vector (Z_Axis)),
+              DPDV             => ConstructVector3D
+                (V_Vector (X_Axis), V_Vector (Y_Axis), V_Vector (Z_Axis)),
+              Curvature        => 0.0,
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

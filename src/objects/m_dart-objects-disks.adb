@@ -66,6 +66,13 @@ package body M_Dart.Objects.Disks is
                    (if Rho > 0.0
                     then MyPI2 * (Obj.U_Axis * Z - Obj.V_Axis * X)
                     else MyPI2 * Obj.U_Axis * Obj.Radius),
+                 --  v = (radius - rho) / (radius - hole): inwards.
+                 DPDV             =>
+                   (if Rho > 0.0
+                    then (Obj.U_Axis * X + Obj.V_Axis * Z)
+                         * (-(Obj.Radius - Obj.Hole) / Rho)
+                    else Zero_Vector),
+                 Curvature        => 0.0,
                  Material         => No_Material,
                  Casts_Shadows    => True,
                  Emitter          => No_Emitter);

@@ -46,6 +46,8 @@ package body M_Dart.Objects.Flat_Patches is
               Geometric_Normal => Normal,
               UV               => ConstructPoint2D (A, B),
               DPDU             => Edge1,
+              DPDV             => Edge2,
+              Curvature        => 0.0,
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

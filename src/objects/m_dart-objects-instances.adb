@@ -1,5 +1,9 @@
 package body M_Dart.Objects.Instances is
 
+   Sqrt_Third : constant := 0.57735_02691_89625_76450_91487_80502;
+   --  The coordinates of a unit vector along (1, 1, 1): its image's length
+   --  is the placement's scale (exact for uniform scales).
+
    type Instance_Access is access all Instance;
 
    function Create
@@ -33,6 +37,13 @@ package body M_Dart.Objects.Instances is
       Result.Geometric_Normal :=
         Normalize (Apply (Obj.Placement, Hit.Geometric_Normal));
       Result.DPDU := Apply (Obj.Placement, Hit.DPDU);
+      Result.DPDV := Apply (Obj.Placement, Hit.DPDV);
+      if Hit.Curvature > 0.0 then
+         --  1 / radius shrinks as the placement's scale grows.
+         Result.Curvature := Hit.Curvature
+           / Length (Apply (Obj.Placement, ConstructVector3D
+                              (Sqrt_Third, Sqrt_Third, Sqrt_Third)));
+      end if;
       if Result.Placement = null then
          Result.Placement := Obj.Placement'Unchecked_Access;
       end if;

@@ -774,6 +774,8 @@ package body M_Dart.Objects.Meshes is
       N    : Normal3D := NG;
       UV   : Point2D := ConstructPoint2D (B1, B2);
       DPDU : Vector3D := E1;
+      DPDV : Vector3D := E2;
+      Bend : LARGE_FLOAT := 0.0;
    begin
       if S.Normals /= null then
          declare
@@ -785,6 +787,23 @@ package body M_Dart.Objects.Meshes is
             if Length_Squared (Sum) > 0.0 then
                N := Face_Forward (Normalize (To_Normal (Sum)), To_Vector (NG));
             end if;
+            --  The curvature the vertex normals stand for: the largest
+            --  turn of the normal per unit of length along an edge.
+            declare
+               NA : constant Vector3D := To_Vector (S.Normals (C.A));
+               NB : constant Vector3D := To_Vector (S.Normals (C.B));
+               NC : constant Vector3D := To_Vector (S.Normals (C.C));
+               L1 : constant LARGE_FLOAT := Length (E1);
+               L2 : constant LARGE_FLOAT := Length (E2);
+               L3 : constant LARGE_FLOAT := Length (E2 - E1);
+            begin
+               if L1 > 0.0 and then L2 > 0.0 and then L3 > 0.0 then
+                  Bend := LARGE_FLOAT'Max
+                    (Length (NB - NA) / L1,
+                     LARGE_FLOAT'Max (Length (NC - NA) / L2,
+                                      Length (NC - NB) / L3));
+               end if;
+            end;
          end;
       end if;
       if S.UVs /= null then
@@ -813,6 +832,12 @@ package body M_Dart.Objects.Meshes is
                      DPDU := D;
                   end if;
                end;
+               declare
+                  D : constant Vector3D := (DU1 * E2 - DU2 * E1) / Det;
+               begin
+                  DPDV := (if Length_Squared (D) > 0.0 and then Is_Finite (D)
+                           then D else Zero_Vector);
+               end;
             end if;
          end;
       end if;
@@ -824,6 +849,8 @@ package body M_Dart.Objects.Meshes is
               Geometric_Normal => NG,
               UV               => UV,
               DPDU             => DPDU,
+              DPDV             => DPDV,
+              Curvature        => Bend,
               Material         =>
                 (if S.Materials = null then S.Material
                  else S.Materials (Index)),

@@ -56,6 +56,8 @@ package body M_Dart.Objects.Planes is
                 (Fraction (To_Vector (P) * Obj.U_Axis),
                  Fraction (To_Vector (P) * Obj.V_Axis)),
               DPDU             => Obj.U_Axis,
+              DPDV             => Obj.V_Axis,
+              Curvature        => 0.0,
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

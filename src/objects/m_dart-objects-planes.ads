@@ -32,10 +32,17 @@ package M_Dart.Objects.Planes is
    --  Normal · P < Distance: behind the plane.
    overriding function Kind_Name (Obj : Plane) return String is ("plane");
 
+   function Plane_Normal (Obj : Plane) return Normal3D;
+   function Plane_Distance (Obj : Plane) return LARGE_FLOAT;
+   --  The plane as created, normalized (for radiosity's meshing).
+
 private
    type Plane is new Object with record
       Normal   : Normal3D;
       Distance : LARGE_FLOAT;
       U_Axis, V_Axis : Vector3D;
    end record;
+   function Plane_Normal (Obj : Plane) return Normal3D is (Obj.Normal);
+   function Plane_Distance (Obj : Plane) return LARGE_FLOAT is
+     (Obj.Distance);
 end M_Dart.Objects.Planes;

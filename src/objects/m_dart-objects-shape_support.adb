@@ -6,6 +6,9 @@ package body M_Dart.Objects.Shape_Support is
      new Ada.Numerics.Generic_Elementary_Functions (LARGE_FLOAT);
    use Elementary;
 
+   Sqrt_Third : constant := 0.57735_02691_89625_76450_91487_80502;
+   --  The coordinates of a unit vector along (1, 1, 1).
+
    Big : constant LARGE_FLOAT := LARGE_FLOAT'Last;
 
    procedure Perpendicular_Axes (Axis : Vector3D; U, V : out Vector3D) is
@@ -281,6 +284,9 @@ package body M_Dart.Objects.Shape_Support is
       N        : Normal3D;
       UV       : Point2D;
       DPDU     : Vector3D;
+      DPDV     : Vector3D := Zero_Vector;
+      Bend     : LARGE_FLOAT := 0.0;
+      --  The curvature in the unit frustum's space.
    begin
       case H.Part is
          when Side =>
@@ -292,6 +298,11 @@ package body M_Dart.Objects.Shape_Support is
                   --  (Rho = s (y) on the surface).
                   N := ConstructNormal3D (X / Rho, 1.0 - Ratio, Z / Rho);
                   DPDU := ConstructVector3D (MyPI2 * Z, 0.0, -MyPI2 * X);
+                  --  v = y along the side, whose radius shrinks by
+                  --  (1 - Ratio) per unit of y.
+                  DPDV := ConstructVector3D (-(1.0 - Ratio) * X / Rho, 1.0,
+                                             -(1.0 - Ratio) * Z / Rho);
+                  Bend := 1.0 / Rho;
                else
                   --  The apex of a cone.
                   N := ConstructNormal3D (0.0, 1.0, 0.0);
@@ -305,6 +316,7 @@ package body M_Dart.Objects.Shape_Support is
             UV := ConstructPoint2D (Clamp_Unit (0.5 * (X + 1.0)),
                                     Clamp_Unit (0.5 * (Z + 1.0)));
             DPDU := ConstructVector3D (2.0, 0.0, 0.0);
+            DPDV := ConstructVector3D (0.0, 0.0, 2.0);
          when Top_Cap =>
             Y := 1.0;
             N := ConstructNormal3D (0.0, 1.0, 0.0);
@@ -312,6 +324,7 @@ package body M_Dart.Objects.Shape_Support is
                UV := ConstructPoint2D (Clamp_Unit (0.5 * (X / Ratio + 1.0)),
                                        Clamp_Unit (0.5 * (Z / Ratio + 1.0)));
                DPDU := ConstructVector3D (2.0 * Ratio, 0.0, 0.0);
+               DPDV := ConstructVector3D (0.0, 0.0, 2.0 * Ratio);
             else
                --  The "cap" of a cone is its apex, a point.
                UV := ConstructPoint2D (0.5, 0.5);
@@ -326,6 +339,11 @@ package body M_Dart.Objects.Shape_Support is
               Geometric_Normal => Normalize (Apply (Frame, N)),
               UV               => UV,
               DPDU             => Apply (Frame, DPDU),
+              DPDV             => Apply (Frame, DPDV),
+              Curvature        =>
+                Bend / Length (Apply (Frame, ConstructVector3D
+                                        (Sqrt_Third, Sqrt_Third,
+                                         Sqrt_Third))),
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

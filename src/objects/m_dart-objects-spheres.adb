@@ -34,6 +34,17 @@ package body M_Dart.Objects.Spheres is
       end if;
    end Roots;
 
+   function Sphere_DPDV (X, Y, Z : LARGE_FLOAT) return Vector3D is
+      Rho : constant LARGE_FLOAT := Elementary.Sqrt (X * X + Z * Z);
+   begin
+      --  v = acos (-y) / pi: the point moves by pi (-y x / rho, rho,
+      --  -y z / rho) per unit of v (zero at the poles: unknown there).
+      return (if Rho > 0.0
+              then ConstructVector3D (-MyPI * Y * X / Rho, MyPI * Rho,
+                                      -MyPI * Y * Z / Rho)
+              else Zero_Vector);
+   end Sphere_DPDV;
+
    function Surface_Hit (R : Ray; T : LARGE_FLOAT) return Hit_Record is
       P : constant Point3D := Point_At (R, T);
       X : constant LARGE_FLOAT := GetX (P);
@@ -56,6 +67,8 @@ package body M_Dart.Objects.Spheres is
                  * MyPI_Inv),
               DPDU             => ConstructVector3D (MyPI2 * Z, 0.0,
                                                      -MyPI2 * X),
+              DPDV             => Sphere_DPDV (X, Y, Z),
+              Curvature        => 1.0,
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

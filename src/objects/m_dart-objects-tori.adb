@@ -215,6 +215,14 @@ package body M_Dart.Objects.Tori is
                 (if Rho > 0.0
                  then ConstructVector3D (MyPI2 * Z, 0.0, -MyPI2 * X)
                  else ConstructVector3D (MyPI2, 0.0, 0.0)),
+              --  v = atan2 (y, rho - major) / 2 pi, around the tube.
+              DPDV             =>
+                (if Rho > 0.0
+                 then ConstructVector3D (-MyPI2 * Y * X / Rho,
+                                         MyPI2 * (Rho - Obj.Major),
+                                         -MyPI2 * Y * Z / Rho)
+                 else Zero_Vector),
+              Curvature        => 1.0 / Obj.Minor,
               Material         => No_Material,
               Casts_Shadows    => True,
               Emitter          => No_Emitter);

@@ -72,6 +72,14 @@ package M_Dart.Rays is
       --  Surface coordinates, each in [0, 1] for bounded shapes.
       DPDU             : Vector3D;
       --  The tangent dP/du (not normalized), for bump mapping.
+      DPDV             : Vector3D := Zero_Vector;
+      --  The tangent dP/dv (not normalized), for bump mapping of (u, v)
+      --  textures; Zero_Vector: unknown (taken as N x dP/du, as long).
+      Curvature        : LARGE_FLOAT := 0.0;
+      --  The larger absolute principal curvature of the surface at the
+      --  hit (1 / radius, in inverse units of the ray's space; 0 for a flat
+      --  surface), which widens the ray cones of reflected and refracted
+      --  rays (M_Dart.Textures.Cones).
       Material         : Material_Id := No_Material;
       --  The material of the surface hit.
       Casts_Shadows    : Boolean := True;

@@ -14,6 +14,8 @@ with M_Dart.Filters;
 with M_Dart.Integrators.Dispatch;
 with M_Dart.Integrators.Ray_Cast;
 with M_Dart.Scenes.Lighting;
+with M_Dart.Radiosity.Solvers;
+with M_Dart.Rendering.Control;
 
 package body M_Dart.Rendering is
 
@@ -48,6 +50,12 @@ package body M_Dart.Rendering is
    protected body Tile_Queue is
       procedure Take (Tile : out Integer) is
       begin
+         if not Stopped and then Control.Stop_Requested then
+            --  Interrupted: hand out no more tiles, and let the waiting
+            --  task go on (it then waits for the tiles being rendered).
+            Stopped := True;
+            Completed := Natural'Max (Completed, Count);
+         end if;
          if Stopped or else Next_Tile >= Count then
             Tile := -1;
          else
@@ -175,7 +183,8 @@ package body M_Dart.Rendering is
       Wanted    : AOV_Selection;
       Auxiliary : out AOV_Pictures;
       Threads   : Natural := 0;
-      Tile_Size : Positive := Default_Tile_Size)
+      Tile_Size : Positive := Default_Tile_Size;
+      Region    : Pixel_Region := Whole_Image)
    is
       use type Ada.Calendar.Time;
       Width   : constant Positive := Target.Width;
@@ -183,6 +192,11 @@ package body M_Dart.Rendering is
       Per_Pass : constant Positive := W.Settings.Samples;
       Progressive : constant Boolean := Is_Progressive (Plan);
       Any_AOV : constant Boolean := (for some A of Wanted => A);
+      Part    : constant Pixel_Region :=
+        (if Is_Whole (Region) then (0, 0, Target.Width, Target.Height)
+         else Region);
+      --  The pixels rendered; tiles stay those of the whole image, each
+      --  rendering its pixels inside Part.
       Continuing : constant Boolean :=
         W.Settings.Sampler in Samplers.Random_Sampler | Samplers.Sobol;
       --  Whether the values of a sample do not depend on the sampler's
@@ -201,6 +215,12 @@ package body M_Dart.Rendering is
       Down    : constant Positive := (Height + Tile_Size - 1) / Tile_Size;
       Tiles   : constant Positive := Across * Down;
       Max_Passes : constant Positive := Max_Samples_Per_Pixel / Per_Pass;
+      Resumable : constant Boolean := Progressive and then Control.Is_Resumable;
+      --  The sums are saved for a later render to continue (Control).
+      Tile_Passes : array (0 .. Tiles - 1) of Natural := [others => 0];
+      --  The passes each tile has had: all the same but when a render was
+      --  stopped (or resumed) in the middle of a pass.  Distinct tasks
+      --  write distinct tiles'.
       Picture : Images.Image := Images.Create (Width, Height);
       Sums    : Sums_Access :=
         (if Progressive then new Sums_Array (0 .. Width * Height - 1)
@@ -210,6 +230,7 @@ package body M_Dart.Rendering is
          then new AOV_Sums_Array (0 .. Width * Height - 1) else null);
       Start   : constant Ada.Calendar.Time := Ada.Calendar.Clock;
       Prepared : Ada.Calendar.Time := Start;
+      Lit      : Ada.Calendar.Time := Start;
       --  When the light set is ready and the first pass starts.
       Rays    : Integrators.Ray_Counters;
       Passes_Done : Natural := 0;
@@ -374,6 +395,39 @@ package body M_Dart.Rendering is
          end if;
       end Store;
 
+      procedure Show_Tile (Tile : Natural) is
+         X0 : constant Natural := (Tile mod Across) * Tile_Size;
+         Y0 : constant Natural := (Tile / Across) * Tile_Size;
+         X1 : constant Natural := Natural'Min (X0 + Tile_Size, Width) - 1;
+         Y1 : constant Natural := Natural'Min (Y0 + Tile_Size, Height) - 1;
+      begin
+         if Progressive then
+            for Y in Y0 .. Y1 loop
+               for X in X0 .. X1 loop
+                  Picture.Set
+                    (X, Y, Resolve (Sums (Y * Width + X),
+                                    Tile_Passes (Tile) * Per_Pass));
+               end loop;
+            end loop;
+         end if;
+         Target.Show_Tile (Picture, X0, Y0, X1, Y1);
+      end Show_Tile;
+      --  Give the canvas tile Tile as it is now (Canvas.Show_Tile).
+
+      procedure Save_State is
+      begin
+         for I in Sums.all'Range loop
+            Control.Put_Sums (I, Sums (I).Sum, Sums (I).Plain,
+                              Sums (I).Weights, Sums (I).Spread);
+         end loop;
+         for T in Tile_Passes'Range loop
+            Control.Put_Tile_Passes (T, Tile_Passes (T));
+         end loop;
+         Control.Save;
+      end Save_State;
+      --  Write the sums and tiles' passes to the state file (Control);
+      --  only when no worker runs.
+
       function Elapsed_Ms return Natural is
         (Natural (Duration'Min (Ada.Calendar.Clock - Start, 2.0E6)
                   * 1000.0));
@@ -411,11 +465,16 @@ package body M_Dart.Rendering is
                   X0 : constant Natural := (Tile mod Across) * Tile_Size;
                   Y0 : constant Natural := (Tile / Across) * Tile_Size;
                begin
-                  for Y in Y0 .. Natural'Min (Y0 + Tile_Size, Height) - 1
+                  for Y in Natural'Max (Y0, Part.Y0)
+                    .. Natural'Min (Y0 + Tile_Size, Part.Y1) - 1
                   loop
-                     for X in X0 .. Natural'Min (X0 + Tile_Size, Width) - 1
+                     for X in Natural'Max (X0, Part.X0)
+                       .. Natural'Min (X0 + Tile_Size, Part.X1) - 1
                      loop
-                        if Progressive then
+                        if Tile_Passes (Tile) > Pass then
+                           --  Resumed: the tile had this pass already.
+                           null;
+                        elsif Progressive then
                            --  Distinct tasks touch distinct pixels' sums.
                            if Any_AOV then
                               Render_Pixel
@@ -437,6 +496,9 @@ package body M_Dart.Rendering is
                      end loop;
                   end loop;
                end;
+               Tile_Passes (Tile) :=
+                 Natural'Max (Tile_Passes (Tile), Pass + 1);
+               Show_Tile (Tile);
                Queue.Finished (Counters);
                Counters := (others => 0);
             end loop;
@@ -494,8 +556,33 @@ package body M_Dart.Rendering is
       --  The lights as the integrators sample them, before any task runs;
       --  the render is timed from the end of this.
       Scenes.Lighting.Prepare (W);
+      Lit := Ada.Calendar.Clock;
+      if Scenes."=" (W.Settings.Integrator, Scenes.Radiosity) then
+         M_Dart.Radiosity.Solvers.Ensure_Solved (W, Threads => Count);
+      end if;
       Prepared := Ada.Calendar.Clock;
+      if Resumable then
+         --  Continue a stopped render from its state, if one is loaded.
+         Control.Start (Width, Height, Tile_Size, Per_Pass, Tiles);
+         for T in Tile_Passes'Range loop
+            Tile_Passes (T) := Control.Tile_Passes (T);
+         end loop;
+         Passes_Done := Natural'Min (Control.Passes_Loaded, Natural'Last);
+         if Control.Is_Loaded then
+            for I in Sums.all'Range loop
+               Control.Get_Sums (I, Sums (I).Sum, Sums (I).Plain,
+                                 Sums (I).Weights, Sums (I).Spread);
+            end loop;
+            for T in Tile_Passes'Range loop
+               if Tile_Passes (T) > 0 then
+                  Show_Tile (T);
+               end if;
+            end loop;
+         end if;
+      end if;
       loop
+         exit when Plan.Passes > 0 and then Passes_Done >= Plan.Passes;
+         --  (A resumed render may have had all its passes.)
          declare
             Pass_Start : constant Ada.Calendar.Time := Ada.Calendar.Clock;
             Pass_Time  : Duration;
@@ -503,7 +590,13 @@ package body M_Dart.Rendering is
             Run_Pass (Passes_Done);
             Passes_Done := Passes_Done + 1;
             Pass_Time := Ada.Calendar.Clock - Pass_Start;
-            exit when not Progressive
+            if Resumable
+              and then (Control.Stop_Requested or else Control.Save_Due)
+            then
+               Save_State;
+            end if;
+            exit when Control.Stop_Requested
+              or else not Progressive
               or else Passes_Done >= Max_Passes
               or else (Plan.Passes > 0 and then Passes_Done >= Plan.Passes)
               or else (Plan.Time_Limit > 0.0
@@ -520,12 +613,25 @@ package body M_Dart.Rendering is
          begin
             for Y in 0 .. Height - 1 loop
                for X in 0 .. Width - 1 loop
-                  Store (X, Y, Sums (Y * Width + X),
-                         (if Any_AOV then Extra (Y * Width + X) else No_A),
-                         Passes_Done * Per_Pass);
+                  declare
+                     Passes : constant Natural :=
+                       Tile_Passes
+                         ((Y / Tile_Size) * Across + X / Tile_Size);
+                     --  Passes_Done, unless the render was stopped.
+                  begin
+                     if Passes > 0 then
+                        Store (X, Y, Sums (Y * Width + X),
+                               (if Any_AOV then Extra (Y * Width + X)
+                                else No_A),
+                               Passes * Per_Pass);
+                     end if;
+                  end;
                end loop;
             end loop;
          end;
+      end if;
+      if Resumable and then not Control.Stop_Requested then
+         Control.Completed;
       end if;
       Free (Sums);
       Free (Extra);
@@ -535,7 +641,8 @@ package body M_Dart.Rendering is
          end loop;
       end loop;
       Stats := (Seconds => Ada.Calendar.Clock - Prepared,
-                Preparation => Prepared - Start,
+                Preparation => Lit - Start,
+                Radiosity_Solve => Prepared - Lit,
                 Rays    => Rays,
                 Threads => Count,
                 Tiles   => Tiles,

@@ -81,6 +81,11 @@ package M_Dart.Rendering is
       --  Wall-clock time spent before that preparing the world's light set
       --  (Scenes.Lighting.Prepare), a serial step like building the BVH:
       --  not part of Seconds.
+      Radiosity_Solve : Duration := 0.0;
+      --  Wall-clock time of the radiosity solve this render made before
+      --  its passes (`integrator radiosity` with no solution yet,
+      --  Radiosity.Solvers.Ensure_Solved); 0 otherwise.  Not part of
+      --  Seconds nor Preparation.
       Rays    : Integrators.Ray_Counters;
       --  Every ray traced, by kind.
       Threads : Positive := 1;
@@ -132,6 +137,18 @@ package M_Dart.Rendering is
    Max_Delta_Follow : constant := 8;
    --  The most delta surfaces the albedo output follows.
 
+   type Pixel_Region is record
+      X0, Y0, X1, Y1 : Natural := 0;
+   end record;
+   --  The pixels X0 .. X1 - 1 of the rows Y0 .. Y1 - 1 (X1 and Y1
+   --  exclusive, in pixels of the whole image; (0, 0) is the top-left
+   --  corner).  X1 = 0 stands for the whole image.
+
+   Whole_Image : constant Pixel_Region := (others => 0);
+
+   function Is_Whole (Region : Pixel_Region) return Boolean is
+     (Region.X1 = 0);
+
    procedure Render
      (W         : Scenes.World;
       Target    : in out Graphics.Canvas'Class;
@@ -142,10 +159,17 @@ package M_Dart.Rendering is
    --  Render W on Target (its size, not Settings.Width/Height, decides the
    --  resolution), with the camera of W.Camera, in tiles of Tile_Size ×
    --  Tile_Size pixels, reporting progress per tile and calling nothing but
-   --  Set_Pixel and Report_Progress on Target (the caller finishes it).
+   --  Set_Pixel and Report_Progress on Target (the caller finishes it),
+   --  and Show_Tile, from the worker tasks, as each tile finishes.  After
+   --  Rendering.Control.Request_Stop it hands out no more tiles and
+   --  returns once the tiles under way are done, each pixel resolved with
+   --  the passes its tile had (black if none); Rendering.Control also
+   --  makes a progressive render resumable.
    --  Threads = 0: one per processor.  The caller accelerates W.Root
    --  first if it wants to (Groups.Accelerate); Render prepares W's light
-   --  set itself (Scenes.Lighting.Prepare) before the first ray.
+   --  set itself (Scenes.Lighting.Prepare) before the first ray, and for
+   --  `integrator radiosity` solves W (Radiosity.Solvers.Ensure_Solved,
+   --  quietly) unless W holds a solution already.
 
    procedure Render
      (W         : Scenes.World;
@@ -155,12 +179,21 @@ package M_Dart.Rendering is
       Wanted    : AOV_Selection;
       Auxiliary : out AOV_Pictures;
       Threads   : Natural := 0;
-      Tile_Size : Positive := Default_Tile_Size)
-     with Pre => Target.Width > 0 and then Target.Height > 0;
+      Tile_Size : Positive := Default_Tile_Size;
+      Region    : Pixel_Region := Whole_Image)
+     with Pre => Target.Width > 0 and then Target.Height > 0
+       and then (Is_Whole (Region)
+                 or else (Region.X0 < Region.X1
+                          and then Region.Y0 < Region.Y1
+                          and then Region.X1 <= Target.Width
+                          and then Region.Y1 <= Target.Height));
    --  The same, progressively by Plan (a single pass for Single_Pass), and
    --  the auxiliary outputs Wanted in Auxiliary.  Progress is reported as
    --  the time spent of Plan.Time_Limit (in milliseconds) when there is a
    --  limit, else as the tiles done of all passes.  Settings.Samples
-   --  must be at most Max_Samples_Per_Pixel.
+   --  must be at most Max_Samples_Per_Pixel.  Only the pixels of Region
+   --  are rendered (the others stay black); each gets exactly the value
+   --  the whole render gives it, since a pixel's samples depend on nothing
+   --  but the pixel (a partial render: mdart render --tile, --region).
 
 end M_Dart.Rendering;

@@ -535,7 +535,7 @@ package body M_Dart.Mesh_Files is
                                     others => <>));
                   Current := Materials.Last_Index;
                elsif Key in "Kd" | "Ks" | "Ke" | "Ns" | "d" | "Tr" | "Ni"
-                              | "map_Kd"
+                              | "map_Kd" | "map_Bump" | "map_bump" | "bump"
                then
                   --  The properties of the material being defined.
                   Need_Material (Key);
@@ -554,28 +554,42 @@ package body M_Dart.Mesh_Files is
                   elsif Key = "Ni" then
                      Materials (Current).IOR := Next_Number;
                   else
-                     --  map_Kd: options (-bm 1, -s 1 1 1, ...) come first,
-                     --  the file name is the last token.
+                     --  map_Kd, map_Bump: options (-bm 1, -s 1 1 1, ...)
+                     --  come first, the file name is the last token; the
+                     --  number after -bm is the bump map's scale.
                      declare
                         First, Last : Natural;
+                        After_BM    : Boolean := False;
+                        Scale       : LARGE_FLOAT := 1.0;
                      begin
                         L := F - 1;
                         loop
                            Next_Token (Text, Cursor, First, Last);
                            exit when Last < First;
+                           if After_BM then
+                              Scale := Number (First, Last);
+                           end if;
+                           After_BM := Text (First .. Last) = "-bm";
                            F := First;
                            L := Last;
                         end loop;
+                        if L < F or else After_BM then
+                           Fail ("'" & Key & "' without a file name");
+                        end if;
+                        if Key = "map_Kd" then
+                           Materials (Current).Diffuse_Map :=
+                             To_Unbounded_String
+                               (Resolve (Folder, Text (F .. L)));
+                        else
+                           Materials (Current).Bump_Map :=
+                             To_Unbounded_String
+                               (Resolve (Folder, Text (F .. L)));
+                           Materials (Current).Bump_Scale := Scale;
+                        end if;
                      end;
-                     if L < F then
-                        Fail ("'map_Kd' without a file name");
-                     end if;
-                     Materials (Current).Diffuse_Map :=
-                       To_Unbounded_String (Resolve (Folder, Text (F .. L)));
                   end if;
                end if;
-               --  Other statements (illum, Ka, map_Bump, ...) are
-               --  skipped.
+               --  Other statements (illum, Ka, map_Ks, ...) are skipped.
             end;
          end loop;
       end Parse;

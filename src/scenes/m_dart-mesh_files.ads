@@ -9,7 +9,8 @@ with M_Dart.Objects.Meshes;
 --  Wavefront OBJ: v, vt, vn, f with every index form (v, v/vt, v//vn,
 --  v/vt/vn), negative (relative) indices, polygons fanned into triangles
 --  from their first corner, o and g (ignored but accepted), usemtl and
---  mtllib (materials with Kd, Ks, Ns, Ke, d, Tr, Ni and map_Kd).  Other
+--  mtllib (materials with Kd, Ks, Ns, Ke, d, Tr, Ni, map_Kd and map_Bump
+--  or bump, whose option -bm gives the bump scale).  Other
 --  statements are skipped.  Each distinct (v, vt, vn) triple of the faces
 --  becomes one mesh vertex (vertices no face uses are dropped); when some
 --  corners have a vt or vn and others not, the others get uv (0, 0) and a
@@ -60,6 +61,11 @@ package M_Dart.Mesh_Files is
       Diffuse_Map : Ada.Strings.Unbounded.Unbounded_String;
       --  map_Kd, as a path relative to the current folder ("" if none):
       --  the MTL file's folder joined to the name it gives.
+      Bump_Map    : Ada.Strings.Unbounded.Unbounded_String;
+      --  map_Bump or bump (also map_bump), resolved the same way ("" if
+      --  none): a height map.
+      Bump_Scale  : LARGE_FLOAT := 1.0;
+      --  Its -bm option: the height of the map's value 1 (object units).
    end record;
    --  A material of an MTL file.
 

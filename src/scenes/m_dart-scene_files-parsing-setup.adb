@@ -42,6 +42,10 @@ package body M_Dart.Scene_Files.Parsing.Setup is
      (Colors.Tone_Mapper, "clamp reinhard aces");
    function Acceleration is new Enumerated
      (Acceleration_Kind, "bvh grid none");
+   function Form_Factor is new Enumerated
+     (Form_Factor_Method, "raycast hemicube");
+   function Solver is new Enumerated
+     (Radiosity_Solver, "progressive gauss_seidel");
 
    procedure Not_Implemented
      (P : in out Parser; Value_At : Positive; What, Instead : String) is
@@ -69,6 +73,14 @@ package body M_Dart.Scene_Files.Parsing.Setup is
               Positive (Whole_Number (P, Name, 1.0, 1_000_000.0));
          elsif Name = "tolerance" then
             S.Tolerance := Positive_Number (P, Name);
+         elsif Name = "form_factor" then
+            S.Form_Factor := Form_Factor (P, "form factor method");
+         elsif Name = "solver" then
+            S.Solver := Solver (P, "radiosity solver");
+         elsif Name = "subdivide" then
+            S.Subdivide := Natural (Whole_Number (P, Name, 0.0, 8.0));
+         elsif Name = "gather" then
+            S.Gather_Rays := Positive (Whole_Number (P, Name, 1.0, 4096.0));
          else
             S.Final_Gather := Boolean_Value (P, Name);
          end if;
@@ -78,7 +90,8 @@ package body M_Dart.Scene_Files.Parsing.Setup is
    begin
       Expect (P, Left_Brace, "after 'radiosity'");
       Read (P, Opened, "radiosity block", "radiosity",
-            "patch_size iterations tolerance final_gather", Seen);
+            "patch_size iterations tolerance final_gather form_factor"
+            & " solver subdivide gather", Seen);
    end Radiosity_Block;
 
    procedure Settings_Statement (P : in out Parser) is

@@ -1,10 +1,11 @@
 with Ada.Characters.Handling;
 with Ada.Exceptions;
-with Ada.Numerics.Generic_Elementary_Functions;
 with Ada.Strings.Unbounded;
+with M_Dart.Bounding_Boxes;
 with M_Dart.Matrices;
 with M_Dart.Materials;
 with M_Dart.Mesh_Files;
+with M_Dart.Objects.Blobs;
 with M_Dart.Objects.Boxes;
 with M_Dart.Objects.Cones;
 with M_Dart.Objects.CSG;
@@ -12,12 +13,14 @@ with M_Dart.Objects.Cylinders;
 with M_Dart.Objects.Disks;
 with M_Dart.Objects.Groups;
 with M_Dart.Objects.Instances;
+with M_Dart.Objects.Isosurfaces;
 with M_Dart.Objects.Meshes;
 with M_Dart.Objects.Planes;
 with M_Dart.Objects.Rectangles;
 with M_Dart.Objects.Spheres;
 with M_Dart.Objects.Tori;
 with M_Dart.Objects.Triangles;
+with M_Dart.Scene_Files.Parsing.Deferred;
 with M_Dart.Scene_Files.Parsing.Looks;
 with M_Dart.Scene_Files.Parsing.Statements;
 
@@ -744,6 +747,15 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
                              (P, Ada.Strings.Unbounded.To_String
                                    (MM.Diffuse_Map), File_At);
                         end if;
+                        if Ada.Strings.Unbounded.Length (MM.Bump_Map) > 0
+                        then
+                           --  map_Bump: a height map by (u, v), its values
+                           --  as they are (not sRGB), times -bm.
+                           M.Bump := Looks.Image_Texture
+                             (P, Ada.Strings.Unbounded.To_String
+                                   (MM.Bump_Map), File_At, SRGB => False);
+                           M.Bump_Scale := MM.Bump_Scale;
+                        end if;
                         Ids (K) := Scenes.Add_Material (P.World, M);
                      end;
                   end loop;
@@ -810,9 +822,26 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             end if;
          end;
       end if;
-      Obj := Objects.Meshes.Create_Consuming
-        (Data, (if Smooth_Given then Smooth else not Data.Normals.Is_Empty),
-         Slots);
+      declare
+         Given : constant Natural := Objects.Meshes.Triangle_Count (Data);
+      begin
+         Obj := Objects.Meshes.Create_Consuming
+           (Data, (if Smooth_Given then Smooth
+                   else not Data.Normals.Is_Empty),
+            Slots);
+         declare
+            Kept : constant Natural := Objects.Meshes.Triangle_Count
+              (Objects.Meshes.Mesh (Obj.all));
+         begin
+            if Kept < Given then
+               Warn (P, Opened, "the mesh has" & Natural'Image (Given - Kept)
+                     & " degenerate triangle"
+                     & (if Given - Kept = 1 then "" else "s")
+                     & " (no area), dropped;" & Natural'Image (Kept)
+                     & " kept");
+            end if;
+         end;
+      end;
       return Place (Obj, C.Placement, C);
    end Mesh;
 
@@ -962,18 +991,16 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
    -- Blobs --
    -----------
 
-   --  Until blobs are rendered, each component stands alone: a ball is the
-   --  sphere, a capsule the capsule, where its own field reaches the
-   --  threshold, S (1 - d²/R²)² = T, that is d = R sqrt (1 - sqrt (T/S)).
+   --  A blob of balls and capsules (M_Dart.Objects.Blobs); `hierarchy
+   --  false` tests every component on every ray (for measurements).
 
    function Blob (P : in out Parser) return Objects.Object_Access is
-      package Elementary is
-        new Ada.Numerics.Generic_Elementary_Functions (LARGE_FLOAT);
       C         : Common;
       Seen      : Seen_Maps.Map;
       Opened    : constant Positive := Block_Open (P, "blob");
       Threshold : LARGE_FLOAT := 0.5;
       Threshold_At : Natural := 0;
+      Hierarchy : Boolean := True;
 
       type Component is record
          Base, Top : Point3D := Origin;
@@ -985,7 +1012,6 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       package Component_Vectors is
         new Ada.Containers.Vectors (Positive, Component);
       Parts : Component_Vectors.Vector;
-      Pieces : Object_Lists.Vector;
 
       procedure Read_Component (Ball : Boolean) is
          What      : constant String := (if Ball then "ball" else "capsule");
@@ -1038,10 +1064,14 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
       procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
          pragma Unreferenced (Name_At);
       begin
-         Threshold_At := P.Pos;
-         Threshold := Positive_Number (P, Name);
+         if Name = "hierarchy" then
+            Hierarchy := Boolean_Value (P, Name);
+         else
+            Threshold_At := P.Pos;
+            Threshold := Positive_Number (P, Name);
+         end if;
       end Own;
-      --  The blob's own parameter: threshold.
+      --  The blob's own parameters: threshold, hierarchy.
 
       function Other (P : in out Parser; Name : String; Name_At : Positive)
         return Boolean is
@@ -1056,52 +1086,128 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
 
       procedure Read is new Parameters (Own, Other);
    begin
-      Read (P, Opened, "blob", "a blob", "threshold", Seen,
-            Listed => "threshold ball capsule " & Common_Parameters);
+      Read (P, Opened, "blob", "a blob", "threshold hierarchy", Seen,
+            Listed => "threshold hierarchy ball capsule "
+                      & Common_Parameters);
       if Parts.Is_Empty then
          Fail (P, Opened, "the blob needs at least one ball or capsule");
       end if;
-      for Part of Parts loop
-         if Part.Strength > Threshold then
+      declare
+         Components : Objects.Blobs.Component_Array
+           (1 .. Natural (Parts.Length));
+         Positive_Sum : LARGE_FLOAT := 0.0;
+      begin
+         for I in Components'Range loop
             declare
-               D : constant LARGE_FLOAT :=
-                 Part.Radius * Elementary.Sqrt
-                   (1.0 - Elementary.Sqrt (Threshold / Part.Strength));
-               Ends : constant Objects.Object_Access :=
-                 Objects.Instances.Create
-                   (Objects.Spheres.Create,
-                    Translation (To_Vector (Part.Base)) * Scaling (D));
+               Part : constant Component := Parts.Element (I);
             begin
-               Pieces.Append (Placed_Object'(Ends, Part.At_Token));
-               if not Part.Is_Ball then
-                  Pieces.Append (Placed_Object'
-                    (Objects.Instances.Create
-                       (Objects.Spheres.Create,
-                        Translation (To_Vector (Part.Top)) * Scaling (D)),
-                     Part.At_Token));
-                  Pieces.Append (Placed_Object'
-                    (Objects.Cylinders.Create (Part.Base, Part.Top, D,
-                                               Open => False),
-                     Part.At_Token));
+               Components (I) :=
+                 (if Part.Is_Ball
+                  then Objects.Blobs.Make_Ball
+                         (Part.Base, Part.Radius, Part.Strength)
+                  else Objects.Blobs.Make_Capsule
+                         (Part.Base, Part.Top, Part.Radius, Part.Strength));
+               if Part.Strength > 0.0 then
+                  Positive_Sum := Positive_Sum + Part.Strength;
                end if;
             end;
+         end loop;
+         if not (Positive_Sum > Threshold) then
+            Fail (P, (if Threshold_At = 0 then Opened else Threshold_At),
+                  "the blob has no surface: its positive strengths sum to "
+                  & Image (Positive_Sum) & ", not above its threshold ("
+                  & Image (Threshold) & ")");
          end if;
-      end loop;
-      if Pieces.Is_Empty then
-         Fail (P, (if Threshold_At = 0 then Opened else Threshold_At),
-               "no component of the blob is strong enough to reach its "
-               & "threshold (" & Image (Threshold) & ")");
-      end if;
-      Warn (P, Opened, "blobs are not rendered yet: each component is "
-            & "drawn alone, as the sphere or capsule where its own field "
-            & "reaches the threshold");
-      if Pieces.Length = 1 then
-         return Place (Pieces (1).Object, C.Placement, C);
-      end if;
-      return Place (Objects.CSG.Create (Objects.CSG.Merge,
-                                        Operands_Of (Pieces)),
-                    C.Placement, C);
+         return Place (Objects.Blobs.Create (Components, Threshold,
+                                             Hierarchy),
+                       C.Placement, C);
+      end;
    end Blob;
+
+   -----------------
+   -- Isosurfaces --
+   -----------------
+
+   function Isosurface (P : in out Parser) return Objects.Object_Access is
+      C         : Common;
+      Seen      : Seen_Maps.Map;
+      Opened    : constant Positive := Block_Open (P, "isosurface");
+      Threshold : LARGE_FLOAT := 0.0;
+      Lipschitz : LARGE_FLOAT := 0.0;
+      Low       : Point3D := ConstructPoint3D (-1.0, -1.0, -1.0);
+      High      : Point3D := ConstructPoint3D (1.0, 1.0, 1.0);
+      type Program_Access is access Objects.Isosurfaces.Program;
+      Code      : Program_Access;
+
+      procedure Read_Bounds is
+         Inner     : Positive;
+         Box_Seen  : Seen_Maps.Map;
+
+         procedure Own (P : in out Parser; Name : String; Name_At : Positive)
+         is
+            pragma Unreferenced (Name_At);
+         begin
+            if Name = "min" then
+               Low := Point (P, Name);
+            else
+               High := Point (P, Name);
+            end if;
+         end Own;
+
+         procedure Read is new Parameters (Own);
+      begin
+         if not Is_Word (P, "box") then
+            Fail_Here (P, "expected 'box { min V max V }' after 'bounds', "
+                       & "got " & Describe (P, P.Pos));
+         end if;
+         Inner := Block_Open (P, "box");
+         Read (P, Inner, "box", "the bounds' box", "min max", Box_Seen);
+         if not (GetX (Low) < GetX (High) and then GetY (Low) < GetY (High)
+                 and then GetZ (Low) < GetZ (High))
+         then
+            Fail (P, Inner, "the bounds' 'min' " & Point_Image (Low)
+                  & " must be below its 'max' " & Point_Image (High)
+                  & " on every axis");
+         end if;
+      end Read_Bounds;
+
+      procedure Own (P : in out Parser; Name : String; Name_At : Positive) is
+         pragma Unreferenced (Name_At);
+      begin
+         if Name = "function" then
+            Code := new Objects.Isosurfaces.Program'(Deferred.Compile (P));
+         elsif Name = "threshold" then
+            Threshold := Number (P, Name);
+         elsif Name = "lipschitz" then
+            Lipschitz := Positive_Number (P, Name);
+         else
+            Read_Bounds;
+         end if;
+      end Own;
+
+      function Other (P : in out Parser; Name : String; Name_At : Positive)
+        return Boolean is
+        (Common_Parameter (P, C, Seen, Name, Name_At));
+
+      procedure Read is new Parameters (Own, Other);
+   begin
+      Read (P, Opened, "isosurface", "an isosurface",
+            "function threshold bounds lipschitz", Seen,
+            Listed => "function threshold bounds lipschitz "
+                      & Common_Parameters);
+      if Code = null then
+         Fail (P, Opened, "the isosurface needs 'function EXPRESSION' (an "
+               & "expression in x, y and z)");
+      elsif not Seen.Contains ("lipschitz") then
+         Fail (P, Opened, "the isosurface needs 'lipschitz N': a bound on "
+               & "how fast its function changes (|f(p) - f(q)| <= N |p - q|"
+               & " within its bounds), which the ray marching relies on");
+      end if;
+      return Place (Objects.Isosurfaces.Create
+                      (Code.all, Threshold, Bounding_Boxes.Make (Low, High),
+                       Lipschitz),
+                    C.Placement, C);
+   end Isosurface;
 
    ------------
    -- Object --
@@ -1140,6 +1246,8 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
          Result := Container (P);
       elsif Name = "blob" then
          Result := Blob (P);
+      elsif Name = "isosurface" then
+         Result := Isosurface (P);
       else
          Fail_Here (P, "unknown object kind '" & Name & "'"
                     & Suggestion (Name, Object_Kinds));

@@ -7,7 +7,8 @@ package M_Dart.Scene_Files.Parsing.Shapes is
 
    Object_Kinds : constant String :=
      "sphere box cylinder cone torus plane disk rectangle triangle mesh"
-     & " blob union merge intersection difference group instance";
+     & " blob isosurface union merge intersection difference group"
+     & " instance";
 
    function Is_Object_Kind (Name : String) return Boolean;
    --  Whether Name is one of Object_Kinds.

@@ -15,7 +15,7 @@ package body M_Dart.Scene_Files.Parsing is
      "sin cos tan asin acos atan atan2 sqrt abs min max pow exp log floor"
      & " ceil radians degrees";
    Reserved  : constant String :=
-     "true false pi inf let for in step include";
+     "true false pi clock frame inf let for in step include";
 
    procedure For_Each_Word
      (List : String; Action : not null access procedure (Word : String)) is
@@ -520,7 +520,9 @@ package body M_Dart.Scene_Files.Parsing is
             declare
                Name : constant String := Current_Text (P);
             begin
-               return Name = "pi" or else Contains_Word (Functions, Name)
+               return Name = "pi" or else Name = "clock"
+                 or else Name = "frame"
+                 or else Contains_Word (Functions, Name)
                  or else (P.Symbols.Contains (Name)
                           and then P.Symbols.Element (Name).Kind
                                    = Value_Symbol);
@@ -832,6 +834,10 @@ package body M_Dart.Scene_Files.Parsing is
                Advance (P);
                if Name = "pi" then
                   return Number_Value (MyPI);
+               elsif Name = "clock" then
+                  return Number_Value (P.Time.Clock);
+               elsif Name = "frame" then
+                  return Number_Value (LARGE_FLOAT (P.Time.Frame));
                elsif Contains_Word (Functions, Name) then
                   return Call (P, Start, Name);
                elsif P.Symbols.Contains (Name) then
@@ -861,6 +867,8 @@ package body M_Dart.Scene_Files.Parsing is
                        Names_Of (P, Value_Symbol);
                   begin
                      Candidates.Append ("pi");
+                     Candidates.Append ("clock");
+                     Candidates.Append ("frame");
                      Fail (P, Start, "unknown name '" & Name & "'"
                            & Suggestion (Name, Candidates));
                   end;

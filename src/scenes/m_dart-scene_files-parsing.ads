@@ -118,6 +118,8 @@ private package M_Dart.Scene_Files.Parsing is
       --  The tokens of the statements that may appear once (0: none yet).
       Passes      : Natural := 0;
       Depth       : Natural := 0;
+      Time        : Animation_Time;
+      --  The values of the predefined names `clock` and `frame`.
    end record;
 
    ----------------

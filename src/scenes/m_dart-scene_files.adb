@@ -8,10 +8,12 @@ with M_Dart.Scene_Files.Parsing.Statements;
 package body M_Dart.Scene_Files is
 
    procedure Parse
-     (Text, Name, Folder, Full_Name : String; Into : out Scenes.World)
+     (Text, Name, Folder, Full_Name : String; Into : out Scenes.World;
+      Time : Animation_Time)
    is
       P : Parsing.Parser;
    begin
+      P.Time := Time;
       begin
          Lexer.Tokenize (P.Stream, Text, Name, Folder, Full_Name);
          Parsing.Statements.Scene (P);
@@ -38,7 +40,10 @@ package body M_Dart.Scene_Files is
       Into := P.World;
    end Parse;
 
-   procedure Load (Path : String; Into : out Scenes.World) is
+   procedure Load
+     (Path : String; Into : out Scenes.World;
+      Time : Animation_Time := Still)
+   is
       Text, Problem : Ada.Strings.Unbounded.Unbounded_String;
       use type Ada.Strings.Unbounded.Unbounded_String;
    begin
@@ -49,14 +54,14 @@ package body M_Dart.Scene_Files is
       end if;
       Parse (Ada.Strings.Unbounded.To_String (Text), Path,
              Lexer.Folder_Of (Path),
-             Ada.Directories.Full_Name (Path), Into);
+             Ada.Directories.Full_Name (Path), Into, Time);
    end Load;
 
    procedure Load_String
      (Text : String; Name : String; Into : out Scenes.World;
-      Folder : String := ".") is
+      Folder : String := "."; Time : Animation_Time := Still) is
    begin
-      Parse (Text, Name, Folder, "", Into);
+      Parse (Text, Name, Folder, "", Into, Time);
    end Load_String;
 
 end M_Dart.Scene_Files;

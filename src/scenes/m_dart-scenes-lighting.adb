@@ -143,13 +143,30 @@ package body M_Dart.Scenes.Lighting is
       then Meshes.Mesh'Class (Obj.all).Triangle_Count
       elsif Obj.all in Boxes.Box'Class then 6 else 1);
 
+   function Emission_Of (W : World; M : Materials.Material)
+      return LS.Emission
+   is
+      E : LS.Emission := LS.Emission_Of (M);
+   begin
+      if M.Kind = Materials.Emissive
+        and then M.Color_Texture /= M_Dart.Textures.No_Texture
+        and then M.Color_Texture <= Natural (W.Textures.Length)
+      then
+         E.Radiance :=
+           M_Dart.Textures.Mean (W.Textures, M.Color_Texture) * M.Strength;
+         E.Textured := True;
+      end if;
+      return E;
+   end Emission_Of;
+   --  The emission of M, a textured one by its texture's mean.
+
    procedure Add_Parts
      (W : World; Set : in out LS.Light_Set; Item : Occurrence)
    is
       M        : Transformation renames Item.Placement;
       Obj      : constant Object_Access := Item.Shape;
       Emission : constant LS.Emission :=
-        LS.Emission_Of (Material_Of (W, Item.Material));
+        Emission_Of (W, Material_Of (W, Item.Material));
    begin
       if Obj.all in Rectangles.Rectangle'Class then
          declare
@@ -229,7 +246,7 @@ package body M_Dart.Scenes.Lighting is
                   LS.Add_Triangle
                     (Set, Apply (M, P1), Apply (M, P2), Apply (M, P3),
                      Front_Of (M, (P2 - P1) ** (P3 - P1)),
-                     LS.Emission_Of (Material_Of (W, Id)));
+                     Emission_Of (W, Material_Of (W, Id)));
                end if;
             end loop;
          end;

@@ -90,54 +90,84 @@ package body M_Dart.Scenes is
       return M;
    end Material_At;
 
-   function Pixel_Footprint
-     (W : World; Camera_Ray : Ray; Hit : Hit_Record)
-      return M_Dart.Textures.Footprint
-   is
-      Height : constant Positive := W.Settings.Height;
-      Base   : LARGE_FLOAT := 0.0;
-      Spread : LARGE_FLOAT;
-      D_Len  : constant LARGE_FLOAT := Length (Camera_Ray.Direction);
-      Cos    : constant LARGE_FLOAT :=
-        (if D_Len > 0.0
-         then abs (To_Vector (Hit.Geometric_Normal) * Camera_Ray.Direction)
-              / D_Len
-         else 1.0);
-      Tangent : constant LARGE_FLOAT := Length (Hit.DPDU);
+   function Camera_Cone (W : World) return M_Dart.Textures.Ray_Cone is
    begin
       if W.Camera.Kind = Cameras.Perspective then
          --  Cameras.Pixel_Spread of Make_Camera's camera, without making
          --  one per ray.
-         Spread := 2.0 * Tan (W.Camera.Fov * MyPI / 360.0)
-           / LARGE_FLOAT (Height);
-      else
-         declare
-            Cam : constant Cameras.Camera :=
-              Make_Camera (W.Camera, LARGE_FLOAT (W.Settings.Width)
-                                     / LARGE_FLOAT (Height));
-         begin
-            Base := Cameras.Pixel_Base (Cam, Height);
-            Spread := Cameras.Pixel_Spread (Cam, Height);
-         end;
+         return (Width  => 0.0,
+                 Spread => 2.0 * Tan (W.Camera.Fov * MyPI / 360.0)
+                           / LARGE_FLOAT (W.Settings.Height));
       end if;
       declare
-         Width  : constant LARGE_FLOAT :=
-           (Base + Spread * Hit.T * D_Len) / LARGE_FLOAT'Max (Cos, 1.0E-3);
-         Diag   : constant LARGE_FLOAT := Width / Elementary.Sqrt (3.0);
+         Cam : constant Cameras.Camera :=
+           Make_Camera (W.Camera, LARGE_FLOAT (W.Settings.Width)
+                                  / LARGE_FLOAT (W.Settings.Height));
       begin
-         if not (Width > 0.0 and then Width < 1.0E30) then
-            return M_Dart.Textures.No_Footprint;
-         end if;
-         return
-           (Width    =>
-              (if Hit.Placement = null then Width
-               else Length (Transformations.Apply_Inverse
-                              (Hit.Placement.all,
-                               ConstructVector3D (Diag, Diag, Diag)))),
-            UV_Width => (if Tangent > 1.0E-12 then Width / Tangent
-                         else 0.0));
+         return (Width  => Cameras.Pixel_Base (Cam, W.Settings.Height),
+                 Spread => Cameras.Pixel_Spread (Cam, W.Settings.Height));
       end;
-   end Pixel_Footprint;
+   end Camera_Cone;
+
+   function Cone_Footprint
+     (Cone : M_Dart.Textures.Ray_Cone; R : Ray; Hit : Hit_Record)
+      return M_Dart.Textures.Footprint
+   is
+      D_Len  : constant LARGE_FLOAT := Length (R.Direction);
+      Cos    : constant LARGE_FLOAT :=
+        (if D_Len > 0.0
+         then abs (To_Vector (Hit.Geometric_Normal) * R.Direction) / D_Len
+         else 1.0);
+      Tangent : constant LARGE_FLOAT := Length (Hit.DPDU);
+      Width  : constant LARGE_FLOAT :=
+        M_Dart.Textures.Width_At (Cone, Hit.T * D_Len)
+        / LARGE_FLOAT'Max (Cos, 1.0E-3);
+      Diag   : constant LARGE_FLOAT := Width / Elementary.Sqrt (3.0);
+   begin
+      if not (Width > 0.0 and then Width < 1.0E30) then
+         return M_Dart.Textures.No_Footprint;
+      end if;
+      return
+        (Width    =>
+           (if Hit.Placement = null then Width
+            else Length (Transformations.Apply_Inverse
+                           (Hit.Placement.all,
+                            ConstructVector3D (Diag, Diag, Diag)))),
+         UV_Width => (if Tangent > 1.0E-12 then Width / Tangent else 0.0));
+   end Cone_Footprint;
+
+   function Pixel_Footprint
+     (W : World; Camera_Ray : Ray; Hit : Hit_Record)
+      return M_Dart.Textures.Footprint is
+     (Cone_Footprint (Camera_Cone (W), Camera_Ray, Hit));
+
+   function Has_Image (W : World; M : Materials.Material) return Boolean is
+     (M_Dart.Textures.Has_Image (W.Textures, M.Color_Texture)
+      or else M_Dart.Textures.Has_Image (W.Textures, M.Specular_Texture)
+      or else M_Dart.Textures.Has_Image (W.Textures, M.Reflection_Texture));
+
+   function Needs_Footprint (W : World; Hit : Hit_Record) return Boolean is
+     (Has_Image (W, Material_Of (W, Hit.Material)));
+
+   function Material_At
+     (W : World; Hit : Hit_Record; R : Ray;
+      Cone : M_Dart.Textures.Ray_Cone)
+     return Materials.Material
+   is
+      M : Materials.Material := Material_Of (W, Hit.Material);
+   begin
+      if M.Color_Texture /= M_Dart.Textures.No_Texture
+        or else M.Specular_Texture /= M_Dart.Textures.No_Texture
+        or else M.Reflection_Texture /= M_Dart.Textures.No_Texture
+      then
+         Apply_Textures
+           (W, Hit,
+            (if Has_Image (W, M) then Cone_Footprint (Cone, R, Hit)
+             else M_Dart.Textures.No_Footprint),
+            M);
+      end if;
+      return M;
+   end Material_At;
 
    function Material_At
      (W : World; Hit : Hit_Record; Camera_Ray : Ray)
@@ -149,7 +179,11 @@ package body M_Dart.Scenes is
         or else M.Specular_Texture /= M_Dart.Textures.No_Texture
         or else M.Reflection_Texture /= M_Dart.Textures.No_Texture
       then
-         Apply_Textures (W, Hit, Pixel_Footprint (W, Camera_Ray, Hit), M);
+         Apply_Textures
+           (W, Hit,
+            (if Has_Image (W, M) then Pixel_Footprint (W, Camera_Ray, Hit)
+             else M_Dart.Textures.No_Footprint),
+            M);
       end if;
       return M;
    end Material_At;
@@ -186,6 +220,24 @@ package body M_Dart.Scenes is
          F  : constant Frames.Frame :=
            Frames.From_Normal_And_Tangent (N, Hit.DPDU);
 
+         --  The tangents of (u, v): dP/dv unknown is taken as N x dP/du.
+         A  : constant Vector3D := Hit.DPDU;
+         B  : constant Vector3D :=
+           (if Length_Squared (Hit.DPDV) > 0.0 then Hit.DPDV else N ** A);
+         AA : constant LARGE_FLOAT := A * A;
+         AB : constant LARGE_FLOAT := A * B;
+         BB : constant LARGE_FLOAT := B * B;
+         Gram : constant LARGE_FLOAT := AA * BB - AB * AB;
+
+         function UV_Step (Step : Vector3D) return Point2D is
+           (if Gram > 1.0E-12 * (AA * BB) and then AA * BB > 0.0
+            then ConstructPoint2D
+                   (GetX (Hit.UV) + (BB * (A * Step) - AB * (B * Step)) / Gram,
+                    GetY (Hit.UV) + (AA * (B * Step) - AB * (A * Step)) / Gram)
+            else Hit.UV);
+         --  The (u, v) a step along the surface reaches: the least-squares
+         --  solution of du A + dv B = Step.
+
          function Height (Step : Vector3D) return LARGE_FLOAT is
            (M.Bump_Scale * M_Dart.Textures.Value
               (W.Textures, M.Bump,
@@ -193,7 +245,7 @@ package body M_Dart.Scenes is
                + (if Hit.Placement = null then Step
                   else Transformations.Apply_Inverse
                          (Hit.Placement.all, Step)),
-               Hit.UV));
+               UV_Step (Step)));
 
          H  : constant LARGE_FLOAT := LARGE_FLOAT (Bump_Step);
          GS : constant LARGE_FLOAT :=

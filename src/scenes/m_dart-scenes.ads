@@ -48,7 +48,8 @@ package M_Dart.Scenes is
    --  and a warning.
 
    function Is_Implemented (Kind : Integrator_Kind) return Boolean is
-     (Kind in Ray_Cast | Whitted | Area_Light | Ambient_Occlusion | Path);
+     (Kind in Ray_Cast | Whitted | Area_Light | Ambient_Occlusion | Path
+            | Radiosity);
    --  Whether Kind renders as itself (else Ray_Cast stands in for it).
 
    subtype Sampler_Kind is Samplers.Sampler_Kind;
@@ -59,6 +60,26 @@ package M_Dart.Scenes is
    function Tent return Filter_Kind renames Filters.Tent;
    function Gaussian return Filter_Kind renames Filters.Gaussian;
    function Mitchell return Filter_Kind renames Filters.Mitchell;
+
+   type Form_Factor_Method is (Ray_Cast_Form_Factors, Hemicube);
+   --  How radiosity computes its form factors (`form_factor raycast|
+   --  hemicube` in the radiosity block; M_Dart.Radiosity.Form_Factors).
+
+   type Radiosity_Solver is (Progressive, Gauss_Seidel);
+   --  How radiosity solves its system (`solver progressive|gauss_seidel`;
+   --  M_Dart.Radiosity.Solvers).
+
+   type Radiosity_Solution is abstract tagged limited null record;
+   --  A solved radiosity system: M_Dart.Radiosity.Solution is the one type
+   --  derived from it (declared here so that a World can hold one without
+   --  depending on the radiosity packages).
+   type Radiosity_Solution_Access is access all Radiosity_Solution'Class;
+   type Radiosity_Holder is record
+      Solution : Radiosity_Solution_Access;
+      --  null until the world is solved (M_Dart.Radiosity.Solvers.
+      --  Ensure_Solved) or a solution is loaded (M_Dart.Radiosity.Files).
+   end record;
+   type Radiosity_Holder_Access is access Radiosity_Holder;
 
    type Acceleration_Kind is (BVH, Grid, None);
    --  How the renderer finds the objects a ray meets (book chapter 14):
@@ -135,6 +156,12 @@ package M_Dart.Scenes is
       Iterations       : Positive := 64;
       Tolerance        : LARGE_FLOAT := 1.0E-3;
       Final_Gather     : Boolean := True;
+      Form_Factor      : Form_Factor_Method := Ray_Cast_Form_Factors;
+      Solver           : Radiosity_Solver := Progressive;
+      Subdivide        : Natural := 1;
+      --  Passes of adaptive subdivision (0: none).
+      Gather_Rays      : Positive := 16;
+      --  Final-gather rays per camera sample.
       --  The radiosity { ... } block.
    end record;
    --  `settings { ... }` with the defaults of scene-format section 9.
@@ -165,6 +192,10 @@ package M_Dart.Scenes is
       --  M_Dart.Scenes.Lighting.Prepare, which Rendering.Render calls
       --  before it traces any ray.  Copies of a World share it, as they
       --  share Root.
+      Radiosity   : Radiosity_Holder_Access := new Radiosity_Holder;
+      --  The radiosity solution of the world once solved or loaded
+      --  (Rendering.Render solves it first for `integrator radiosity`);
+      --  shared by copies, as Light_Set.
    end record;
 
    function Add_Material
@@ -192,32 +223,60 @@ package M_Dart.Scenes is
    --  (M_Dart.BRDFs.For_Material takes its Color as the color at the
    --  point).
 
+   function Camera_Cone (W : World) return M_Dart.Textures.Ray_Cone;
+   --  The ray cone of one pixel of W's camera (W.Settings.Height pixels
+   --  high): (Cameras.Pixel_Base, Cameras.Pixel_Spread).
+
+   function Cone_Footprint
+     (Cone : M_Dart.Textures.Ray_Cone; R : Ray; Hit : Hit_Record)
+      return M_Dart.Textures.Footprint;
+   --  The footprint of the cone Cone of ray R at its hit Hit:
+   --  w = Width_At (Cone, d) / max (|cos θ|, 1/1000), d the hit's distance
+   --  (Hit.T · |R.Direction|), θ the angle between the ray and the
+   --  geometric normal (the beam stretched along the surface; taken
+   --  isotropically), moved to object space by the inverse of
+   --  Hit.Placement (its scale along (1, 1, 1)), and in units of u:
+   --  w / |Hit.DPDU|.  No_Footprint for a cone of width 0 there.
+
    function Pixel_Footprint
      (W : World; Camera_Ray : Ray; Hit : Hit_Record)
       return M_Dart.Textures.Footprint;
-   --  The footprint of one pixel of W's camera (W.Settings.Height pixels
-   --  high, Cameras.Pixel_Base and Pixel_Spread) at the hit of a camera
-   --  ray: w = (base + spread · d) / max (|cos θ|, 1/1000), d the hit's
-   --  distance, θ the angle between the ray and the geometric normal
-   --  (the pixel stretched along the surface; taken isotropically), moved
-   --  to object space by the inverse of Hit.Placement (its scale along
-   --  (1, 1, 1)), and in units of u: w / |Hit.DPDU|.
+   --  Cone_Footprint (Camera_Cone (W), Camera_Ray, Hit): one pixel of W's
+   --  camera at the hit of a camera ray.
+
+   function Needs_Footprint (W : World; Hit : Hit_Record) return Boolean;
+   --  Whether the material at Hit has an image texture among its colors
+   --  (Textures.Has_Image), the only textures a footprint changes: callers
+   --  compute footprints only then.
+
+   function Material_At
+     (W : World; Hit : Hit_Record; R : Ray;
+      Cone : M_Dart.Textures.Ray_Cone)
+     return Materials.Material;
+   --  Material_At (W, Hit, Cone_Footprint (Cone, R, Hit)) for the hit of
+   --  ray R carrying Cone; the footprint is computed only when the
+   --  material has an image texture (Needs_Footprint).
 
    function Material_At
      (W : World; Hit : Hit_Record; Camera_Ray : Ray)
      return Materials.Material;
-   --  Material_At (W, Hit, Pixel_Footprint (W, Camera_Ray, Hit)) for the
-   --  hit of a camera ray; the footprint is computed only when the
-   --  material has a texture.
+   --  Material_At (W, Hit, Camera_Ray, Camera_Cone (W)) for the hit of a
+   --  camera ray (the cone is made only when the material needs it).
 
    procedure Apply_Bump (W : World; Hit : in out Hit_Record);
    --  Bump mapping: when the material of Hit has a Bump texture, tilt
    --  Hit.Normal N to N - grad h, grad h the gradient along the surface
-   --  (central differences over Bump_Step in the ray's space, along two
-   --  tangents) of the height h = Bump_Scale · Value of the texture,
-   --  evaluated at the object-space points those steps reach (through
-   --  Hit.Placement); unit length, and kept on the side of the geometric
-   --  normal where N was (else N is left as it was).  A Normal_Map is
+   --  (central differences over Bump_Step in the ray's space, along the
+   --  two tangents S and T of the normal map's frame below) of the height
+   --  h = Bump_Scale · Value of the texture, evaluated at the object-space
+   --  points those steps reach (through Hit.Placement) and at the (u, v)
+   --  they reach: a step s along a unit tangent e moves (u, v) by the
+   --  solution (du, dv) of du · dP/du + dv · dP/dv = s e projected on the
+   --  tangent plane (Hit.DPDU, Hit.DPDV; a DPDV of Zero_Vector is taken
+   --  as N x dP/du, as long as dP/du), so image and checker2d textures
+   --  read by (u, v) bump as well as 3-D ones.  The result has unit
+   --  length, and is kept on the side of the geometric normal where N was
+   --  (else N is left as it was).  A Normal_Map is
    --  applied first: its color c gives the normal 2c - 1 in the frame
    --  (S, T, N) of M_Dart.Frames.From_Normal_And_Tangent (N, Hit.DPDU)
    --  (S along dP/du, T = N x S, towards increasing v on a surface whose

@@ -13,8 +13,11 @@ with M_Dart.Sampling_Demonstration.Tests;
 with M_Dart.Sphere_Tracer.Tests;
 with Mdart_Cli_Tests;
 with Mdart_Statistics_Tests;
+with Mdart_Live_Tests;
 with M_Dart.Rendering.Tests;
 with M_Dart.Rendering.Progressive_Tests;
+with M_Dart.Rendering.Parts.Tests;
+with Mdart_Cluster_Tests;
 with M_Dart.Images.PNG.Tests;
 with M_Dart.Images.PPM.Tests;
 with M_Dart.Images.PFM.Tests;
@@ -35,6 +38,11 @@ with M_Dart.Integrators.Area_Lighting.Tests;
 with M_Dart.Scenes.Lighting.Tests;
 with M_Dart.Textures.Tests;
 with M_Dart.Textures.Mip_Tests;
+with M_Dart.Textures.Cone_Tests;
+with M_Dart.Objects.Blobs.Tests;
+with M_Dart.Objects.Isosurfaces.Tests;
+with M_Dart.Radiosity.Tests;
+with Hardening_Tests;
 
 package body All_Suites is
 
@@ -57,8 +65,11 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Sphere_Tracer.Tests.Suite);
       Result.Add_Test (Mdart_Cli_Tests.Suite);
       Result.Add_Test (Mdart_Statistics_Tests.Suite);
+      Result.Add_Test (Mdart_Live_Tests.Suite);
       Result.Add_Test (M_Dart.Rendering.Tests.Suite);
       Result.Add_Test (M_Dart.Rendering.Progressive_Tests.Suite);
+      Result.Add_Test (M_Dart.Rendering.Parts.Tests.Suite);
+      Result.Add_Test (Mdart_Cluster_Tests.Suite);
       Result.Add_Test (M_Dart.Images.PNG.Tests.Suite);
       Result.Add_Test (M_Dart.Images.PPM.Tests.Suite);
       Result.Add_Test (M_Dart.Images.PFM.Tests.Suite);
@@ -79,6 +90,11 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Scenes.Lighting.Tests.Suite);
       Result.Add_Test (M_Dart.Textures.Tests.Suite);
       Result.Add_Test (M_Dart.Textures.Mip_Tests.Suite);
+      Result.Add_Test (M_Dart.Textures.Cone_Tests.Suite);
+      Result.Add_Test (M_Dart.Objects.Blobs.Tests.Suite);
+      Result.Add_Test (M_Dart.Objects.Isosurfaces.Tests.Suite);
+      Result.Add_Test (M_Dart.Radiosity.Tests.Suite);
+      Result.Add_Test (Hardening_Tests.Suite);
       return Result;
    end Suite;
 

@@ -138,17 +138,6 @@ package body M_Dart.Scene_Files.Tests is
       return To_String (Result);
    end Warnings_Of;
 
-   procedure Expect_Warning (W : World; Message : String) is
-   begin
-      for S of W.Warnings loop
-         if To_String (S) = Message then
-            return;
-         end if;
-      end loop;
-      Assert (False, "missing warning: " & Message & ASCII.LF & "got:"
-              & ASCII.LF & Warnings_Of (W));
-   end Expect_Warning;
-
    procedure Write_File (Path, Text : String) is
       F : Ada.Text_IO.File_Type;
    begin
@@ -503,12 +492,19 @@ package body M_Dart.Scene_Files.Tests is
       Expect_Hit (W, P3 (0.0, 0.0, 10.0), Down,
                   P3 (0.0, 0.0, 1.0 + 2.0 * 0.707_106_781_186_547_52),
                   "one ball", 1.0E-9);
-      Expect_Warning (W, "t.mdart:1:1: warning: blobs are not rendered yet: "
-                      & "each component is drawn alone, as the sphere or "
-                      & "capsule where its own field reaches the threshold");
+      Assert (W.Warnings.Is_Empty, "blobs warn: " & Warnings_Of (W));
+      --  Two balls of strength 0.6 at one place: neither reaches 1 alone,
+      --  together they are the ball of strength 1.2, (1 − d²/4)² = 1/1.2,
+      --  d = 2 sqrt (1 − sqrt (1/1.2)) = 0.590352677049.
+      W := Load ("blob { threshold 1 ball { radius 2 strength 0.6 } "
+                 & "ball { radius 2 strength 0.6 } }");
+      Expect_Hit (W, P3 (0.0, 0.0, 10.0), Down,
+                  P3 (0.0, 0.0, 0.590_352_677_049),
+                  "two weak balls together", 1.0E-9);
       Expect_Error ("blob { threshold 2 ball { } }",
-                    "t.mdart:1:18: error: no component of the blob is strong"
-                    & " enough to reach its threshold (2)");
+                    "t.mdart:1:18: error: the blob has no surface: its "
+                    & "positive strengths sum to 1, not above its threshold "
+                    & "(2)");
    end Test_Blob;
 
    ------------------------------
@@ -1450,7 +1446,9 @@ package body M_Dart.Scene_Files.Tests is
                  & "  seed 7"
                  & ASCII.LF
                  & "  radiosity { patch_size 0.5 iterations 10 tolerance 1e-4"
-                 & " final_gather false }" & ASCII.LF & "}");
+                 & " final_gather false form_factor hemicube"
+                 & " solver gauss_seidel subdivide 2 gather 8 }"
+                 & ASCII.LF & "}");
       S := W.Settings;
       Assert (S.Width = 640 and then S.Height = 480, "resolution");
       Assert (S.Samples = 4, "samples");
@@ -1470,8 +1468,11 @@ package body M_Dart.Scene_Files.Tests is
               and then Ada.Strings.Fixed.Index (Warnings_Of (W), "filter")
                        = 0,
               "samplers and filters warn: " & Warnings_Of (W));
-      Expect_Warning (W, "t.mdart:3:35: warning: the radiosity integrator is "
-                      & "not implemented yet: raycast is used");
+      Assert (S.Form_Factor = Hemicube and then S.Solver = Gauss_Seidel
+              and then S.Subdivide = 2 and then S.Gather_Rays = 8,
+              "radiosity methods");
+      Assert (Ada.Strings.Fixed.Index (Warnings_Of (W), "radiosity") = 0,
+              "the radiosity integrator is implemented: " & Warnings_Of (W));
       --  The defaults (section 9) and every choice of each keyword.
       S := Load ("").Settings;
       Assert (S.Width = 800 and then S.Height = 600 and then S.Samples = 16
@@ -1530,7 +1531,7 @@ package body M_Dart.Scene_Files.Tests is
                     & "line 1)");
       Expect_Error ("settings { radiosity { patches 3 } }",
                     "t.mdart:1:24: error: unknown parameter 'patches' for "
-                    & "radiosity");
+                    & "radiosity (did you mean 'gather'?)");
       Expect_Error ("settings { samples 4",
                     "t.mdart:1:21: error: missing '}': the settings at line "
                     & "1 is not closed");
@@ -2132,7 +2133,7 @@ package body M_Dart.Scene_Files.Tests is
       Register_Routine (T, Test_Meshes'Access, "inline meshes");
       Register_Routine (T, Test_Mesh_Files'Access,
                         "mesh files, their MTL materials and errors");
-      Register_Routine (T, Test_Blob'Access, "blobs (approximated)");
+      Register_Routine (T, Test_Blob'Access, "blobs");
       Register_Routine (T, Test_CSG_And_Groups'Access,
                         "CSG, groups, operand errors");
       Register_Routine (T, Test_Define_Instance'Access,

@@ -260,7 +260,7 @@ package body Shape_Checks is
          Object_Point => P (1.0, 2.0, 3.0), Placement => null, Normal => N (0.0, 1.0, 0.0),
          Geometric_Normal => N (0.0, 1.0, 0.0),
          UV => ConstructPoint2D (0.25, 0.75), DPDU => V (1.0, 0.0, 0.0),
-         Material => 7, Casts_Shadows => False, Emitter => 3);
+         DPDV => V (0.0, 0.0, 1.0), Curvature => 0.5, Material => 7, Casts_Shadows => False, Emitter => 3);
       Hit : Hit_Record := Sentinel;
    begin
       if Obj.Intersect (R, T_Min, T_Max, Hit) then

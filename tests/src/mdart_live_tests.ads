@@ -1,0 +1,15 @@
+with AUnit.Test_Suites;
+
+--  Tests of the live side of `mdart render` (issue 11), run on the tool as
+--  a separate process driven by bash scripts: interruption by a signal and
+--  --resume (bit-identical to an uninterrupted render), refusal of a
+--  foreign state file, checkpoints that are always valid PNG files while
+--  the render runs, --preview without a display, the preview window under
+--  Xvfb (its screenshot against the output picture), the terminal preview
+--  under tmux (its colors, the terminal restored after Ctrl-C).  Tests
+--  that need Xvfb, ImageMagick or tmux skip with a message when they are
+--  missing (.ci/run installs them).
+
+package Mdart_Live_Tests is
+   function Suite return AUnit.Test_Suites.Access_Test_Suite;
+end Mdart_Live_Tests;
