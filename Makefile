@@ -89,6 +89,8 @@ images: build scenes/textures/sky.hdr scenes/textures/tiles.png scenes/textures/
 	$(BIN)/release/mdart render scenes/fence.mdart -q --spp 1 -o docs/images/fence_1spp.png
 	$(BIN)/release/mdart render scenes/bounce.mdart -q --frames 0..7 --resolution 160x120 -o build/bounce_%02d.png
 	if command -v montage >/dev/null; then montage build/bounce_0*.png -tile 8x1 -geometry +0+0 docs/images/bounce_strip.png; fi
+	$(BIN)/release/mdart render scenes/drip.mdart -q --frames 0..11 --resolution 150x200 -o build/drip_%02d.png
+	if command -v montage >/dev/null; then montage build/drip_*.png -tile 12x1 -geometry +0+0 docs/images/drip_strip.png; fi
 	for s in cornell_radiosity room_radiosity; do \
 	  $(BIN)/release/mdart render scenes/$$s.mdart -q --integrator path --spp 64 -o docs/images/scene_$${s}_path.png || exit 1; \
 	done
