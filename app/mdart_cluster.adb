@@ -4,10 +4,10 @@ with Ada.Exceptions;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
+with Cli_Values;
 with GNAT.Expect;
 with GNAT.OS_Lib;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
-with GNATCOLL.Strings;      use GNATCOLL.Strings;
 with M_Dart.Images;
 with M_Dart.Images.Files;
 with M_Dart.Rendering.Parts;
@@ -21,34 +21,10 @@ package body Mdart_Cluster is
    function Trim (N : Integer) return String is
      (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
 
-   function Arguments_After_Command return XString_Array is
-      use Ada.Command_Line;
-   begin
-      return Result : XString_Array (1 .. Argument_Count - 1) do
-         for I in Result'Range loop
-            Result (I) := To_XString (Argument (I + 1));
-         end loop;
-      end return;
-   end Arguments_After_Command;
-
    function Parse
      (Parser : in out Argument_Parser; Parsed : out Parsed_Arguments)
       return Boolean
-   is
-      Arguments  : constant XString_Array := Arguments_After_Command;
-      Wants_Help : Boolean := False;
-      OK         : Boolean;
-   begin
-      for A of Arguments loop
-         Wants_Help := Wants_Help or else A = "--help" or else A = "-h";
-      end loop;
-      if not Wants_Help then
-         Set_Output (Standard_Error);
-      end if;
-      OK := Parser.Parse (Arguments, Parsed);
-      Set_Output (Standard_Output);
-      return OK;
-   end Parse;
+   is (Cli_Values.Parse (Parser, Parsed));
    --  As Mdart_Commands does: a mistake is one line on standard error.
 
    -----------
@@ -117,31 +93,10 @@ package body Mdart_Cluster is
    -- Submit --
    ------------
 
-   type Frame_Range is record
-      Given       : Boolean := False;
-      First, Last : Natural := 0;
-   end record;
+   subtype Frame_Range is Cli_Values.Frame_Range;
 
-   function To_Frames (Text : String) return Frame_Range is
-      Dots : constant Natural := Ada.Strings.Fixed.Index (Text, "..");
-   begin
-      if Dots = 0 then
-         raise Constraint_Error;
-      end if;
-      declare
-         A : constant Natural := Natural'Value (Text (Text'First .. Dots - 1));
-         B : constant Natural := Natural'Value (Text (Dots + 2 .. Text'Last));
-      begin
-         if B < A or else B - A >= 1_000_000 then
-            raise Constraint_Error;
-         end if;
-         return (True, A, B);
-      end;
-   exception
-      when Constraint_Error =>
-         raise Opt_Parse_Error with "expected a frame range A..B (whole"
-           & " numbers, A <= B), got '" & Text & "'";
-   end To_Frames;
+   function To_Frames (Text : String) return Frame_Range
+     renames Cli_Values.To_Frames;
 
    function To_Tasks (Text : String) return Natural is
       N : constant Positive := Positive'Value (Text);

@@ -1,16 +1,15 @@
 with Ada.Calendar;
 with Ada.Characters.Handling;
-with Ada.Command_Line;
 with Ada.Exceptions;
 with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
+with Cli_Values;
 with Interfaces;
 with Interfaces.C;
 with GNATCOLL.JSON;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
-with GNATCOLL.Strings;     use GNATCOLL.Strings;
 with M_Dart.Acceleration;
 with M_Dart.Colors;
 with M_Dart.Graphics.File_Canvases;
@@ -249,32 +248,11 @@ package body Mdart_Commands is
    function Trim (N : Long_Long_Integer) return String is
      (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
 
-   type Frame_Range is record
-      Given       : Boolean := False;
-      First, Last : Natural := 0;
-   end record;
+   subtype Frame_Range is Cli_Values.Frame_Range;
    --  --frames A..B.
 
-   function To_Frames (Text : String) return Frame_Range is
-      Dots : constant Natural := Ada.Strings.Fixed.Index (Text, "..");
-   begin
-      if Dots = 0 then
-         raise Constraint_Error;
-      end if;
-      declare
-         A : constant Natural := Natural'Value (Text (Text'First .. Dots - 1));
-         B : constant Natural := Natural'Value (Text (Dots + 2 .. Text'Last));
-      begin
-         if B < A or else B - A >= 1_000_000 then
-            raise Constraint_Error;
-         end if;
-         return (True, A, B);
-      end;
-   exception
-      when Constraint_Error =>
-         raise Opt_Parse_Error with "expected a frame range A..B (whole"
-           & " numbers, A <= B), e.g. 0..47, got '" & Text & "'";
-   end To_Frames;
+   function To_Frames (Text : String) return Frame_Range
+     renames Cli_Values.To_Frames;
 
    type Clock_Option is record
       Given : Boolean := False;
@@ -533,53 +511,10 @@ package body Mdart_Commands is
         (Parser, "scene", "the scene file (.mdart)", Unbounded_String);
    end Check_Options;
 
-   function Arguments_After_Command return XString_Array is
-      use Ada.Command_Line;
-      Result : XString_Array (1 .. Argument_Count - 1);
-      Last   : Natural := 0;
-      I      : Positive := 2;
-   begin
-      while I <= Argument_Count loop
-         Last := Last + 1;
-         Result (Last) := GNATCOLL.Strings.To_XString (Argument (I));
-         if Argument (I) = "--preview" then
-            --  `--preview` alone is `--preview window`.
-            if I < Argument_Count
-              and then Argument (I + 1) in "window" | "terminal"
-            then
-               Result (Last) := GNATCOLL.Strings.To_XString
-                 ("--preview=" & Argument (I + 1));
-               I := I + 1;
-            else
-               Result (Last) := GNATCOLL.Strings.To_XString
-                 ("--preview=window");
-            end if;
-         end if;
-         I := I + 1;
-      end loop;
-      return Result (1 .. Last);
-   end Arguments_After_Command;
-
    function Parse
      (Parser : in out Argument_Parser; Parsed : out Parsed_Arguments)
       return Boolean
-   is
-      Arguments  : constant XString_Array := Arguments_After_Command;
-      Wants_Help : Boolean := False;
-      OK         : Boolean;
-   begin
-      for A of Arguments loop
-         Wants_Help := Wants_Help or else A = "--help" or else A = "-h";
-      end loop;
-      --  Opt_Parse prints its one-line complaint on the current output:
-      --  send it to standard error, but leave --help on standard output.
-      if not Wants_Help then
-         Set_Output (Standard_Error);
-      end if;
-      OK := Parser.Parse (Arguments, Parsed);
-      Set_Output (Standard_Output);
-      return OK;
-   end Parse;
+   is (Cli_Values.Parse (Parser, Parsed, Preview_Shorthand => True));
    --  Parse the arguments after the command word; on a mistake, one line on
    --  standard error and False.
 

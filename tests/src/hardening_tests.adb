@@ -1,7 +1,6 @@
 with Ada.Directories;
 with Ada.Exceptions;
 with Ada.Streams;
-with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
@@ -14,6 +13,7 @@ with M_Dart.Objects.Meshes;
 with M_Dart.Scene_Files;
 with M_Dart.Scenes;
 with Test_Support;       use Test_Support;
+with Tool_Runs;          use Tool_Runs;
 
 package body Hardening_Tests is
 
@@ -27,36 +27,10 @@ package body Hardening_Tests is
    overriding function Name (T : Case_Type) return AUnit.Message_String is
      (AUnit.Format ("Hardening"));
 
-   type Run_Result is record
-      Status : Integer;
-      Output : Unbounded_String;
-   end record;
-   --  The exit status of a run of the tool and everything it printed.
+   subtype Run_Result is Tool_Runs.Run_Result;
 
    function Run (Arguments : String) return Run_Result is
-      Args    : GNAT.OS_Lib.Argument_List_Access :=
-        GNAT.OS_Lib.Argument_String_To_List (Arguments);
-      Log     : constant String := Scratch ("hardening-output.txt");
-      Success : Boolean;
-      Code    : Integer;
-      Result  : Run_Result;
-      File    : Ada.Text_IO.File_Type;
-   begin
-      GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
-                         Err_To_Out => True);
-      GNAT.OS_Lib.Free (Args);
-      Assert (Success, "could not run " & Tool_Path);
-      Result.Status := Code;
-      Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
-      while not Ada.Text_IO.End_Of_File (File) loop
-         Append (Result.Output, Ada.Text_IO.Get_Line (File) & ASCII.LF);
-      end loop;
-      Ada.Text_IO.Close (File);
-      return Result;
-   end Run;
-
-   function Contains (Text, Part : String) return Boolean is
-     (Ada.Strings.Fixed.Index (Text, Part) > 0);
+     (Tool_Runs.Run (Arguments, Scratch ("hardening-output.txt")));
 
    function Bytes (Text : String) return M_Dart.Images.Byte_Array;
 
@@ -65,17 +39,8 @@ package body Hardening_Tests is
       M_Dart.Images.Write_File_Atomically (Path, Bytes (Text));
    end Write_Text;
 
-   function Read_Text (Path : String) return String is
-      Data : constant M_Dart.Images.Byte_Array :=
-        M_Dart.Images.Read_File (Path);
-      Text : String (1 .. Data'Length);
-   begin
-      for I in Text'Range loop
-         Text (I) := Character'Val
-           (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
-      end loop;
-      return Text;
-   end Read_Text;
+   function Read_Text (Path : String) return String
+     renames Tool_Runs.Read_Bytes;
 
    function Bytes (Text : String) return M_Dart.Images.Byte_Array is
       Result : M_Dart.Images.Byte_Array

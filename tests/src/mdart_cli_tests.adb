@@ -1,10 +1,7 @@
 with Ada.Calendar;
 with Ada.Directories;
 with Ada.Numerics.Generic_Elementary_Functions;
-with Ada.Streams;
 with Ada.Strings.Fixed;
-with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
-with Ada.Text_IO;
 with Interfaces;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with GNAT.OS_Lib;
@@ -17,12 +14,12 @@ with M_Dart.Images.PPM;
 with M_Dart.Sphere_Tracer;
 with M_Dart.StdTypes;    use M_Dart.StdTypes;
 with Test_Support;       use Test_Support;
+with Tool_Runs;          use Tool_Runs;
 
 package body Mdart_Cli_Tests is
 
    use AUnit.Test_Cases.Registration;
    use type Interfaces.Unsigned_8;
-   use type Ada.Streams.Stream_Element_Offset;
 
    type Case_Type is new Test_Case with null record;
    type Case_Access is access all Case_Type;
@@ -30,38 +27,10 @@ package body Mdart_Cli_Tests is
    overriding function Name (T : Case_Type) return AUnit.Message_String is
      (AUnit.Format ("mdart tool"));
 
-   type Run_Result is record
-      Status : Integer;
-      Output : Unbounded_String;
-   end record;
-   --  The exit status of a run of the tool and everything it printed.
+   subtype Run_Result is Tool_Runs.Run_Result;
 
    function Run (Arguments : String) return Run_Result is
-      Args    : GNAT.OS_Lib.Argument_List_Access :=
-        GNAT.OS_Lib.Argument_String_To_List (Arguments);
-      Log     : constant String := Scratch ("cli-output.txt");
-      Success : Boolean;
-      Code    : Integer;
-      Result  : Run_Result;
-      File    : Ada.Text_IO.File_Type;
-   begin
-      GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
-                         Err_To_Out => True);
-      GNAT.OS_Lib.Free (Args);
-      Assert (Success, "could not run " & Tool_Path);
-      Result.Status := Code;
-      Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
-      while not Ada.Text_IO.End_Of_File (File) loop
-         Append (Result.Output, Ada.Text_IO.Get_Line (File) & ASCII.LF);
-      end loop;
-      Ada.Text_IO.Close (File);
-      return Result;
-   end Run;
-
-   function Text (R : Run_Result) return String is (To_String (R.Output));
-
-   function Contains (R : Run_Result; Part : String) return Boolean is
-     (Ada.Strings.Fixed.Index (Text (R), Part) > 0);
+     (Tool_Runs.Run (Arguments, Scratch ("cli-output.txt")));
 
    function Lines (R : Run_Result) return Natural is
      (Ada.Strings.Fixed.Count (Text (R), [1 => ASCII.LF]));
@@ -164,24 +133,6 @@ package body Mdart_Cli_Tests is
               "no temporary file left");
    end Test_Render;
 
-   function To_String (Data : M_Dart.Images.Byte_Array) return String is
-   begin
-      return S : String (1 .. Data'Length) do
-         for I in S'Range loop
-            S (I) := Character'Val
-              (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
-         end loop;
-      end return;
-   end To_String;
-
-   procedure Write_Text (Path, Text : String) is
-      File : Ada.Text_IO.File_Type;
-   begin
-      Ada.Text_IO.Create (File, Ada.Text_IO.Out_File, Path);
-      Ada.Text_IO.Put (File, Text);
-      Ada.Text_IO.Close (File);
-   end Write_Text;
-
    procedure Test_Check_Scene (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       Scene : constant String := Scratch ("check.mdart");
@@ -252,7 +203,7 @@ package body Mdart_Cli_Tests is
       Assert (R.Status = 0, "render of an empty scene exits 0: " & Text (R));
       declare
          Stats : constant String :=
-           To_String (M_Dart.Images.Read_File (Scratch ("small.json")));
+           Read_Bytes (Scratch ("small.json"));
       begin
          Assert (Ada.Strings.Fixed.Index (Stats, """camera_rays"":192") > 0,
                  "16 x 12 pixels, 1 sample: 192 camera rays: " & Stats);
@@ -284,8 +235,7 @@ package body Mdart_Cli_Tests is
       Folder        : constant String := Scratch ("demo");
       R             : Run_Result;
 
-      function Bytes (Path : String) return String is
-        (To_String (M_Dart.Images.Read_File (Path)));
+      function Bytes (Path : String) return String renames Read_Bytes;
 
       procedure Check_Picture (Name : String) is
       begin
@@ -349,8 +299,7 @@ package body Mdart_Cli_Tests is
       Start : Ada.Calendar.Time;
       Took  : Duration;
 
-      function Bytes (Path : String) return String is
-        (To_String (M_Dart.Images.Read_File (Path)));
+      function Bytes (Path : String) return String renames Read_Bytes;
       package EF is
         new Ada.Numerics.Generic_Elementary_Functions (LARGE_FLOAT);
       type Image_Array is array (Positive range <>) of M_Dart.Images.Image;

@@ -1,16 +1,14 @@
 with Ada.Directories;
 with Ada.Exceptions;
-with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
-with Ada.Text_IO;
 with AUnit.Test_Cases;      use AUnit.Test_Cases;
 with GNAT.OS_Lib;
-with M_Dart.Images;
 with M_Dart.Scene_Files;
 with M_Dart.Scenes;
 with M_Dart.StdTypes;       use M_Dart.StdTypes;
 with Test_Support;          use Test_Support;
+with Tool_Runs;             use Tool_Runs;
 
 package body Mdart_Cluster_Tests is
 
@@ -33,44 +31,14 @@ package body Mdart_Cluster_Tests is
      (AUnit.Format ("Partial renders: render --tile/--region, merge,"
                     & " submit"));
 
-   type Run_Result is record
-      Status : Integer;
-      Output : Unbounded_String;
-   end record;
+   subtype Run_Result is Tool_Runs.Run_Result;
 
    function File (Name : String) return String is
      (Scratch ("frames-" & Name));
    --  This suite's scratch files (build/test-output/frames-*).
 
    function Run (Arguments : String) return Run_Result is
-      Args    : GNAT.OS_Lib.Argument_List_Access :=
-        GNAT.OS_Lib.Argument_String_To_List (Arguments);
-      Log     : constant String := File ("output.txt");
-      Success : Boolean;
-      Code    : Integer;
-      Result  : Run_Result;
-      F       : Ada.Text_IO.File_Type;
-   begin
-      GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
-                         Err_To_Out => True);
-      GNAT.OS_Lib.Free (Args);
-      Assert (Success, "could not run " & Tool_Path);
-      Result.Status := Code;
-      Ada.Text_IO.Open (F, Ada.Text_IO.In_File, Log);
-      while not Ada.Text_IO.End_Of_File (F) loop
-         Append (Result.Output, Ada.Text_IO.Get_Line (F) & ASCII.LF);
-      end loop;
-      Ada.Text_IO.Close (F);
-      return Result;
-   end Run;
-
-   function Text (R : Run_Result) return String is (To_String (R.Output));
-
-   function Contains (Where, Part : String) return Boolean is
-     (Ada.Strings.Fixed.Index (Where, Part) > 0);
-
-   function Contains (R : Run_Result; Part : String) return Boolean is
-     (Contains (Text (R), Part));
+     (Tool_Runs.Run (Arguments, File ("output.txt")));
 
    procedure Run_OK (Arguments : String) is
       R : constant Run_Result := Run (Arguments);
@@ -90,26 +58,8 @@ package body Mdart_Cluster_Tests is
               & Words & "': " & Text (R));
    end Expect;
 
-   function Bytes (Path : String) return String is
-      Data : constant M_Dart.Images.Byte_Array :=
-        M_Dart.Images.Read_File (Path);
-      use type Ada.Streams.Stream_Element_Offset;
-   begin
-      return S : String (1 .. Data'Length) do
-         for I in S'Range loop
-            S (I) := Character'Val
-              (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
-         end loop;
-      end return;
-   end Bytes;
-
-   procedure Write_Text (Path, Content : String) is
-      F : Ada.Text_IO.File_Type;
-   begin
-      Ada.Text_IO.Create (F, Ada.Text_IO.Out_File, Path);
-      Ada.Text_IO.Put (F, Content);
-      Ada.Text_IO.Close (F);
-   end Write_Text;
+   function Bytes (Path : String) return String
+     renames Tool_Runs.Read_Bytes;
 
    procedure Assert_Same_Files (A, B, What : String) is
    begin

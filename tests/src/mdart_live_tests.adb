@@ -1,13 +1,13 @@
 with Ada.Directories;
 with Ada.Numerics.Generic_Elementary_Functions;
 with Ada.Strings.Fixed;
-with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
 with AUnit.Test_Cases;   use AUnit.Test_Cases;
 with GNAT.OS_Lib;
 with M_Dart.Images;      use M_Dart.Images;
 with M_Dart.Images.PNG;
 with Test_Support;       use Test_Support;
+with Tool_Runs;          use Tool_Runs;
 
 package body Mdart_Live_Tests is
 
@@ -31,33 +31,23 @@ package body Mdart_Live_Tests is
                  & ".txt");
       Args    : GNAT.OS_Lib.Argument_List :=
         [new String'("-c"), new String'(Script)];
-      Success : Boolean;
-      Code    : Integer;
-      Result  : Unbounded_String;
-      File    : Ada.Text_IO.File_Type;
    begin
       Scripts := Scripts + 1;
       --  A log of its own per script, emptied first.
       if Ada.Directories.Exists (Log) then
          Ada.Directories.Delete_File (Log);
       end if;
-      GNAT.OS_Lib.Spawn ("/bin/bash", Args, Log, Success, Code,
-                         Err_To_Out => True);
-      for A of Args loop
-         GNAT.OS_Lib.Free (A);
-      end loop;
-      Assert (Success, "could not run bash");
-      Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Log);
-      while not Ada.Text_IO.End_Of_File (File) loop
-         Append (Result, Ada.Text_IO.Get_Line (File) & LF);
-      end loop;
-      Ada.Text_IO.Close (File);
-      return To_String (Result);
+      return Output : constant String :=
+        Text (Run_Program ("/bin/bash", Args, Log))
+      do
+         for A of Args loop
+            GNAT.OS_Lib.Free (A);
+         end loop;
+      end return;
    end Run_Script;
    --  Everything a bash script printed (standard output and error).
 
-   function Has (Text, Part : String) return Boolean is
-     (Ada.Strings.Fixed.Index (Text, Part) > 0);
+   function Has (Text, Part : String) return Boolean renames Contains;
 
    function Have (Command : String) return Boolean is
      (GNAT.OS_Lib.Locate_Exec_On_Path (Command) /= null);
@@ -66,14 +56,6 @@ package body Mdart_Live_Tests is
    function Tool return String is
      (if GNAT.OS_Lib.Is_Absolute_Path (Tool_Path) then Tool_Path
       else Ada.Directories.Full_Name (Tool_Path));
-
-   procedure Write_Text (Path, Text : String) is
-      File : Ada.Text_IO.File_Type;
-   begin
-      Ada.Text_IO.Create (File, Ada.Text_IO.Out_File, Path);
-      Ada.Text_IO.Put (File, Text);
-      Ada.Text_IO.Close (File);
-   end Write_Text;
 
    function Noisy_Scene return String is
       Path : constant String := Scratch ("live_noisy.mdart");

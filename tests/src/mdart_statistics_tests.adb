@@ -3,9 +3,9 @@ with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Ada.Text_IO;
 with AUnit.Test_Cases;      use AUnit.Test_Cases;
-with GNAT.OS_Lib;
 with GNATCOLL.JSON;         use GNATCOLL.JSON;
 with Test_Support;          use Test_Support;
+with Tool_Runs;             use Tool_Runs;
 
 package body Mdart_Statistics_Tests is
 
@@ -17,44 +17,20 @@ package body Mdart_Statistics_Tests is
    overriding function Name (T : Case_Type) return AUnit.Message_String is
      (AUnit.Format ("mdart render statistics"));
 
-   procedure Write_Text (Path, Text : String) is
-      File : Ada.Text_IO.File_Type;
-   begin
-      Ada.Text_IO.Create (File, Ada.Text_IO.Out_File, Path);
-      Ada.Text_IO.Put (File, Text);
-      Ada.Text_IO.Close (File);
-   end Write_Text;
-
-   function Read_Text (Path : String) return String is
-      File   : Ada.Text_IO.File_Type;
-      Result : Unbounded_String;
-   begin
-      Ada.Text_IO.Open (File, Ada.Text_IO.In_File, Path);
-      while not Ada.Text_IO.End_Of_File (File) loop
-         Append (Result, Ada.Text_IO.Get_Line (File) & ASCII.LF);
-      end loop;
-      Ada.Text_IO.Close (File);
-      return To_String (Result);
-   end Read_Text;
+   function Read_Text (Path : String) return String
+     renames Tool_Runs.Read_Lines;
 
    function Render (Scene, Stats : String; Quiet : Boolean := True)
      return String
    is
-      Log     : constant String := Scratch ("stats-output.txt");
-      Args    : GNAT.OS_Lib.Argument_List_Access :=
-        GNAT.OS_Lib.Argument_String_To_List
-          ("render " & Scene & (if Quiet then " --quiet" else "")
-           & " -o " & Scratch ("stats.ppm") & " --stats " & Stats);
-      Success : Boolean;
-      Code    : Integer;
+      Log : constant String := Scratch ("stats-output.txt");
+      R   : constant Run_Result :=
+        Run ("render " & Scene & (if Quiet then " --quiet" else "")
+             & " -o " & Scratch ("stats.ppm") & " --stats " & Stats, Log);
    begin
-      GNAT.OS_Lib.Spawn (Tool_Path, Args.all, Log, Success, Code,
-                         Err_To_Out => True);
-      GNAT.OS_Lib.Free (Args);
-      Assert (Success, "could not run " & Tool_Path);
-      Assert (Code = 0, "mdart render " & Scene & " exits" & Code'Image
-              & ": " & Read_Text (Log));
-      return Read_Text (Log);
+      Assert (R.Status = 0, "mdart render " & Scene & " exits"
+              & R.Status'Image & ": " & Text (R));
+      return Text (R);
    end Render;
    --  Run `mdart render Scene --stats Stats`; what it printed.
 
