@@ -1081,15 +1081,6 @@ package body Mdart_Commands is
          when AO        => W.Settings.Integrator := Scenes.Ambient_Occlusion;
          when Radiosity => W.Settings.Integrator := Scenes.Radiosity;
       end case;
-      if Integrator.Get (Parsed) /= Unset
-        and then not Scenes.Is_Implemented (W.Settings.Integrator)
-      then
-         Put_Line (Standard_Error,
-                   "mdart: warning: the "
-                   & Ada.Characters.Handling.To_Lower
-                       (Integrator.Get (Parsed)'Image)
-                   & " integrator is not implemented yet: raycast is used");
-      end if;
       Warn_About_Materials (W);
       if Output_Safety.Size_Refusal (W.Settings.Width, W.Settings.Height)
         /= ""

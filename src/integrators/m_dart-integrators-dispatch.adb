@@ -26,7 +26,7 @@ package body M_Dart.Integrators.Dispatch is
                Path_Tracing.Radiance (W, R, Sampler, Counters),
             when Scenes.Radiosity =>
                M_Dart.Radiosity.Display.Radiance (W, R, Sampler, Counters),
-            when others =>
+            when Scenes.Ray_Cast =>
                Ray_Cast.Radiance (W, R, Sampler, Counters));
    begin
       --  No NaN or infinity reaches a picture, whatever the integrator:
@@ -60,8 +60,7 @@ package body M_Dart.Integrators.Dispatch is
                  & " materials by their diffuse part (see M_Dart.Radiosity."
                  & "Meshing)";
             end if;
-         when others =>
-            --  Ray casting (the integrators not implemented yet use it).
+         when Scenes.Ray_Cast =>
             if Materials.Is_Shaded_Exactly (Kind) or else Kind = Emissive
             then
                return "";

@@ -47,16 +47,6 @@ package body M_Dart.Scene_Files.Parsing.Setup is
    function Solver is new Enumerated
      (Radiosity_Solver, "progressive gauss_seidel");
 
-   procedure Not_Implemented
-     (P : in out Parser; Value_At : Positive; What, Instead : String) is
-   begin
-      Warn (P, Value_At, "the " & Text (P, Value_At) & " " & What
-            & " is not implemented yet: " & Instead);
-   end Not_Implemented;
-   --  The warning for a setting read but not rendered yet: "the jittered
-   --  sampler is not implemented yet: the default sampler is used", the
-   --  word being the identifier at Value_At.
-
    procedure Radiosity_Block (P : in out Parser; S : in out Settings_Record)
    is
       Opened : constant Positive := P.Pos - 1;
@@ -121,9 +111,6 @@ package body M_Dart.Scene_Files.Parsing.Setup is
             end if;
          elsif Name = "integrator" then
             S.Integrator := Integrator (P, "integrator");
-            if not Is_Implemented (S.Integrator) then
-               Not_Implemented (P, Value_At, "integrator", "raycast is used");
-            end if;
          elsif Name = "max_depth" then
             S.Max_Depth := Natural (Whole_Number (P, Name, 0.0, 1000.0));
          elsif Name = "russian_roulette" then

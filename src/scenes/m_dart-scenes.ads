@@ -43,14 +43,9 @@ package M_Dart.Scenes is
    --  (M_Dart.Integrators.Whitted); Area_Light: direct light from every
    --  light, area lights and the environment included, soft shadows
    --  (M_Dart.Integrators.Area_Lighting); Ambient_Occlusion: the ambient
-   --  occlusion alone (M_Dart.Integrators.Ambient_Occlusion).  A scene
-   --  asking for one that is not implemented yet is rendered with Ray_Cast
-   --  and a warning.
-
-   function Is_Implemented (Kind : Integrator_Kind) return Boolean is
-     (Kind in Ray_Cast | Whitted | Area_Light | Ambient_Occlusion | Path
-            | Radiosity);
-   --  Whether Kind renders as itself (else Ray_Cast stands in for it).
+   --  occlusion alone (M_Dart.Integrators.Ambient_Occlusion); Path: the
+   --  path tracer (M_Dart.Integrators.Path_Tracing); Radiosity: the
+   --  finite-element solution (M_Dart.Radiosity.Display).
 
    subtype Sampler_Kind is Samplers.Sampler_Kind;
    --  The scene language's samplers (M_Dart.Samplers).
