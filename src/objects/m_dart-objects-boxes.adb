@@ -180,4 +180,23 @@ package body M_Dart.Objects.Boxes is
       and then GetZ (P) > GetZ (Obj.Extent.Min)
       and then GetZ (P) < GetZ (Obj.Extent.Max));
 
+   procedure Faces
+     (Obj  : Box;
+      Face : not null access procedure
+               (Corner : Point3D; Edge1, Edge2, Outward : Vector3D))
+   is
+      Low  : constant Point3D := Obj.Extent.Min;
+      Size : constant Vector3D := Obj.Extent.Max - Obj.Extent.Min;
+      DX   : constant Vector3D := ConstructVector3D (GetX (Size), 0.0, 0.0);
+      DY   : constant Vector3D := ConstructVector3D (0.0, GetY (Size), 0.0);
+      DZ   : constant Vector3D := ConstructVector3D (0.0, 0.0, GetZ (Size));
+   begin
+      Face (Low, DY, DZ, -DX);
+      Face (Low + DX, DY, DZ, DX);
+      Face (Low, DX, DZ, -DY);
+      Face (Low + DY, DX, DZ, DY);
+      Face (Low, DX, DY, -DZ);
+      Face (Low + DZ, DX, DY, DZ);
+   end Faces;
+
 end M_Dart.Objects.Boxes;

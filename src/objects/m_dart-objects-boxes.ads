@@ -28,6 +28,16 @@ package M_Dart.Objects.Boxes is
    overriding function Contains (Obj : Box; P : Point3D) return Boolean;
    overriding function Kind_Name (Obj : Box) return String is ("box");
 
+   procedure Faces
+     (Obj  : Box;
+      Face : not null access procedure
+               (Corner : Point3D; Edge1, Edge2, Outward : Vector3D));
+   --  Call Face for each of the six faces of the box, in the order -x, +x,
+   --  -y, +y, -z, +z: the face is the parallelogram Corner + s Edge1 +
+   --  t Edge2 (s, t in [0, 1]), Outward its outward direction (along an
+   --  axis, as long as the box along it).  For the light set and the
+   --  radiosity meshing, which both cut a box into its faces.
+
 private
    type Box is new Object with record
       Extent : Bounding_Box;

@@ -324,16 +324,6 @@ package body M_Dart.Radiosity.Meshing is
             end;
          elsif Obj.all in Objects.Boxes.Box'Class then
             declare
-               B    : constant Bounding_Box := Obj.Bounds;
-               Low  : constant Point3D := B.Min;
-               Size : constant Vector3D := B.Max - B.Min;
-               DX   : constant Vector3D :=
-                 ConstructVector3D (GetX (Size), 0.0, 0.0);
-               DY   : constant Vector3D :=
-                 ConstructVector3D (0.0, GetY (Size), 0.0);
-               DZ   : constant Vector3D :=
-                 ConstructVector3D (0.0, 0.0, GetZ (Size));
-
                procedure Face (Corner : Point3D; E1, E2, Outward : Vector3D)
                is
                begin
@@ -341,12 +331,7 @@ package body M_Dart.Radiosity.Meshing is
                         Front_Of (M, Outward), L, Two_Sided => False);
                end Face;
             begin
-               Face (Low, DY, DZ, -DX);
-               Face (Low + DX, DY, DZ, DX);
-               Face (Low, DX, DZ, -DY);
-               Face (Low + DY, DX, DZ, DY);
-               Face (Low, DX, DY, -DZ);
-               Face (Low + DZ, DX, DY, DZ);
+               Objects.Boxes.Box'Class (Obj.all).Faces (Face'Access);
             end;
          elsif Obj.all in Objects.Triangles.Triangle'Class then
             declare
