@@ -66,14 +66,14 @@ scenes/textures/sky.hdr: tools/make_sky.py
 
 # The picture of scenes/textures.mdart's image texture (committed; remade
 # when the script changes).
-scenes/textures/tiles.png: tools/make_texture.py
+scenes/textures/tiles.png: tools/make_texture.py tools/png_file.py
 	python3 tools/make_texture.py $@
 
 # The maps of scenes/planet.mdart and the die of scenes/textured_mesh.mdart
 # (committed; remade when the scripts change).
-scenes/textures/planet.png scenes/textures/planet_height.png: tools/make_planet.py
+scenes/textures/planet.png scenes/textures/planet_height.png: tools/make_planet.py tools/png_file.py
 	python3 tools/make_planet.py scenes/textures 512
-scenes/meshes/die.obj scenes/meshes/die.mtl scenes/meshes/die.png scenes/meshes/die_bump.png: tools/make_die.py
+scenes/meshes/die.obj scenes/meshes/die.mtl scenes/meshes/die.png scenes/meshes/die_bump.png: tools/make_die.py tools/png_file.py
 	python3 tools/make_die.py scenes/meshes
 
 # The sampler comparison: the checkerboard of scenes/fence.mdart at 4 spp.

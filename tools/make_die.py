@@ -18,9 +18,9 @@ Usage: python3 tools/make_die.py [FOLDER] [FACE]   (default scenes/meshes,
 """
 import math
 import os
-import struct
 import sys
-import zlib
+
+from png_file import png
 
 # Pip positions on a face in [0, 1]², by face value.
 PIPS = {
@@ -62,21 +62,6 @@ def texel(value, u, v):
     if border < 0.03:
         return (200, 190, 170), 255
     return (238, 230, 210), 255
-
-
-def chunk(kind, data):
-    body = kind + data
-    return (struct.pack(">I", len(data)) + body
-            + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF))
-
-
-def png(width, height, channels, rows):
-    kind = 2 if channels == 3 else 0
-    return (b"\x89PNG\r\n\x1a\n"
-            + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, kind,
-                                         0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(b"".join(rows), 9))
-            + chunk(b"IEND", b""))
 
 
 def main():

@@ -19,9 +19,9 @@ scenes/textures, 512; the height is WIDTH / 2)
 """
 import math
 import os
-import struct
 import sys
-import zlib
+
+from png_file import png
 
 SEED = 7
 
@@ -92,21 +92,6 @@ def texel(s, t):
         color = mix(color, (240, 245, 250), (ice - 0.93) * 30.0)
         height = max(height, 0.2)
     return (tuple(int(round(c)) for c in color), int(round(255 * height)))
-
-
-def chunk(kind, data):
-    body = kind + data
-    return (struct.pack(">I", len(data)) + body
-            + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF))
-
-
-def png(width, height, channels, rows):
-    kind = 2 if channels == 3 else 0
-    return (b"\x89PNG\r\n\x1a\n"
-            + chunk(b"IHDR", struct.pack(">IIBBBBB", width, height, 8, kind,
-                                         0, 0, 0))
-            + chunk(b"IDAT", zlib.compress(b"".join(rows), 9))
-            + chunk(b"IEND", b""))
 
 
 def main():

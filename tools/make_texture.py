@@ -10,9 +10,9 @@ the top row to cool in the bottom row.
 Usage: python3 tools/make_texture.py [OUTPUT] [SIZE]   (default 128)
 """
 import os
-import struct
 import sys
-import zlib
+
+from png_file import png
 
 PALETTE = [
     [(200, 70, 50), (220, 140, 40), (230, 200, 70), (180, 90, 60)],
@@ -37,25 +37,14 @@ def pixel(x, y, size):
     return PALETTE[i][j]
 
 
-def chunk(kind, data):
-    body = kind + data
-    return (struct.pack(">I", len(data)) + body
-            + struct.pack(">I", zlib.crc32(body) & 0xFFFFFFFF))
-
-
 def main():
     out = sys.argv[1] if len(sys.argv) > 1 else "scenes/textures/tiles.png"
     size = int(sys.argv[2]) if len(sys.argv) > 2 else 128
-    rows = b"".join(
-        b"\x00" + bytes(c for x in range(size) for c in pixel(x, y, size))
-        for y in range(size))
-    png = (b"\x89PNG\r\n\x1a\n"
-           + chunk(b"IHDR", struct.pack(">IIBBBBB", size, size, 8, 2, 0, 0, 0))
-           + chunk(b"IDAT", zlib.compress(rows, 9))
-           + chunk(b"IEND", b""))
+    rows = [b"\x00" + bytes(c for x in range(size) for c in pixel(x, y, size))
+            for y in range(size)]
     os.makedirs(os.path.dirname(out) or ".", exist_ok=True)
     with open(out, "wb") as f:
-        f.write(png)
+        f.write(png(size, size, 3, rows))
 
 
 if __name__ == "__main__":
