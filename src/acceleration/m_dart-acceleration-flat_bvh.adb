@@ -1,3 +1,4 @@
+with Ada.Unchecked_Conversion;
 with Ada.Containers.Generic_Array_Sort;
 with Ada.Exceptions;
 with Ada.Unchecked_Deallocation;
@@ -698,6 +699,7 @@ package body M_Dart.Acceleration.Flat_BVH is
    procedure Traverse
      (Nodes : Node_Array; R : Ray; T_Min, T_Max : LARGE_FLOAT)
    is
+      pragma Suppress (All_Checks);
       O     : constant array (0 .. 2) of LARGE_FLOAT :=
         [GetX (R.Origin), GetY (R.Origin), GetZ (R.Origin)];
       Inv   : constant array (0 .. 2) of LARGE_FLOAT :=
@@ -706,11 +708,25 @@ package body M_Dart.Acceleration.Flat_BVH is
       --  +-infinity along an axis the ray is parallel to.
       Negative : constant array (Integer_16 range 0 .. 2) of Boolean :=
         [Inv (0) < 0.0, Inv (1) < 0.0, Inv (2) < 0.0];
+      Near_Side : constant array (0 .. 2) of Natural :=
+        [(if Negative (0) then 3 else 0), (if Negative (1) then 4 else 1),
+         (if Negative (2) then 5 else 2)];
+      --  Where a box's near plane along each axis is among its six
+      --  coordinates (Lo (A) at A, Hi (A) at 3 + A): Lo for a ray going up
+      --  the axis, Hi for one going down; the far plane is at (A + 3) mod 6
+      --  of that.  Chosen once per ray, so the slab test has no branch.
+      Far_Side : constant array (0 .. 2) of Natural :=
+        [(Near_Side (0) + 3) mod 6, (Near_Side (1) + 3) mod 6,
+         (Near_Side (2) + 3) mod 6];
       Stack : array (1 .. Stack_Size) of Natural;
       Top   : Natural := 0;
       Index : Natural := 0;
       T_Far : LARGE_FLOAT := T_Max;
       Stop  : Boolean := False;
+
+      type Six is array (0 .. 5) of SMALL_FLOAT;
+      function As_Six is new Ada.Unchecked_Conversion (Box3, Six);
+      --  Lo (0 .. 2) then Hi (0 .. 2): the layout of Box3.
 
       function Enters (B : Box3) return Boolean with Inline;
       --  The slab test of B against (T_Min, T_Far).  NaN (0 times an
@@ -718,24 +734,17 @@ package body M_Dart.Acceleration.Flat_BVH is
       --  every comparison and leaves the interval as it is.
 
       function Enters (B : Box3) return Boolean is
-         Near   : LARGE_FLOAT := T_Min;
-         Far    : LARGE_FLOAT := T_Far;
+         C    : constant Six := As_Six (B);
+         Near : LARGE_FLOAT := T_Min;
+         Far  : LARGE_FLOAT := T_Far;
          T0, T1 : LARGE_FLOAT;
       begin
          for A in 0 .. 2 loop
-            if Negative (Integer_16 (A)) then
-               T0 := (LARGE_FLOAT (B.Hi (A)) - O (A)) * Inv (A);
-               T1 := (LARGE_FLOAT (B.Lo (A)) - O (A)) * Inv (A);
-            else
-               T0 := (LARGE_FLOAT (B.Lo (A)) - O (A)) * Inv (A);
-               T1 := (LARGE_FLOAT (B.Hi (A)) - O (A)) * Inv (A);
-            end if;
-            if T0 > Near then
-               Near := T0;
-            end if;
-            if T1 * Robust_Far < Far then
-               Far := T1 * Robust_Far;
-            end if;
+            T0 := (LARGE_FLOAT (C (Near_Side (A))) - O (A)) * Inv (A);
+            T1 := (LARGE_FLOAT (C (Far_Side (A))) - O (A)) * Inv (A)
+              * Robust_Far;
+            Near := (if T0 > Near then T0 else Near);
+            Far := (if T1 < Far then T1 else Far);
          end loop;
          return Near <= Far;
       end Enters;

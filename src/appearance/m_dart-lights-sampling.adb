@@ -257,6 +257,17 @@ package body M_Dart.Lights.Sampling is
         new Distributions.Weight_Array (1 .. Natural (Set.Pending.Length));
       for I in Set.Parts'Range loop
          Set.Parts (I) := Set.Pending.Element (I);
+         declare
+            Pt : Part renames Set.Parts (I);
+         begin
+            if Pt.Kind = Rectangle then
+               Pt.Length1 := Length (Pt.Edge1);
+               Pt.Length2 := Length (Pt.Edge2);
+               Pt.Unit1 := Pt.Edge1 / Pt.Length1;
+               Pt.Unit2 := Pt.Edge2 / Pt.Length2;
+               Pt.Unit_Normal := Pt.Unit1 ** Pt.Unit2;
+            end if;
+         end;
       end loop;
       for R of Set.Lights.all loop
          if R.Kind = Area_Light and then R.Last_Part >= R.First_Part then
@@ -327,17 +338,17 @@ package body M_Dart.Lights.Sampling is
    --  differ little and sampling by area costs a fraction.
 
    function Setup (Pt : Part; P : Point3D) return Spherical_Rectangle is
-      L1 : constant LARGE_FLOAT := Length (Pt.Edge1);
-      L2 : constant LARGE_FLOAT := Length (Pt.Edge2);
+      L1 : constant LARGE_FLOAT := Pt.Length1;
+      L2 : constant LARGE_FLOAT := Pt.Length2;
       S  : Spherical_Rectangle;
       D  : constant Vector3D := Pt.Origin - P;
 
       function Angle (Cos_Value : LARGE_FLOAT) return LARGE_FLOAT is
         (Arccos (LARGE_FLOAT'Min (1.0, LARGE_FLOAT'Max (-1.0, Cos_Value))));
    begin
-      S.X := Pt.Edge1 / L1;
-      S.Y := Pt.Edge2 / L2;
-      S.Z := S.X ** S.Y;
+      S.X := Pt.Unit1;
+      S.Y := Pt.Unit2;
+      S.Z := Pt.Unit_Normal;
       S.X0 := D * S.X;
       S.Y0 := D * S.Y;
       S.Z0 := D * S.Z;

@@ -352,6 +352,11 @@ private
       --  Unit; the side that emits (spheres: outwards, computed per point).
       Area         : LARGE_FLOAT := 0.0;
       Light        : Emission;
+      Length1, Length2 : LARGE_FLOAT := 0.0;
+      Unit1, Unit2, Unit_Normal : Vector3D := Zero_Vector;
+      --  Rectangles: the edges' lengths, the edges over them and
+      --  Unit1 × Unit2, computed once when the set is made (Setup needs
+      --  them for every sample).
    end record;
 
    package Part_Vectors is new Ada.Containers.Vectors (Positive, Part);

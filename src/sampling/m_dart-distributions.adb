@@ -130,8 +130,12 @@ package body M_Dart.Distributions is
       Probability : out LARGE_FLOAT)
    is
       X    : constant LARGE_FLOAT := U * LARGE_FLOAT (Table.Count);
+      Near : constant Natural := Natural (X);
+      --  X rounded (0 <= X < Count); floor (X) is Near or Near - 1.  Not
+      --  'Floor, a call into the run-time library.
       Slot : constant Positive :=
-        Positive'Min (Table.Count, Natural (LARGE_FLOAT'Floor (X)) + 1);
+        Positive'Min (Table.Count,
+                      (if LARGE_FLOAT (Near) > X then Near else Near + 1));
       F    : constant LARGE_FLOAT := X - LARGE_FLOAT (Slot - 1);
    begin
       Index := (if F < Table.Threshold (Slot) then Slot

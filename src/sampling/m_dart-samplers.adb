@@ -126,6 +126,10 @@ package body M_Dart.Samplers is
          X := X xor Shift_Right (X, 5);
          exit when X < L;
       end loop;
+      if L = W + 1 then
+         --  A power of two: the same value as mod, without a division.
+         return Natural ((X + P) and W);
+      end if;
       return Natural ((X + P) mod L);
    end Permute;
 
@@ -157,19 +161,30 @@ package body M_Dart.Samplers is
      (To_Unit (High (Random.Mix (Key xor I * Golden)))) with Inline;
    --  A uniform value in [0, 1) hashed from Key and I.
 
-   type Keys is record
-      A, B, C, D : Bits_32;
-      Wide       : Unsigned_64;
-   end record;
-   --  The independent hashes of one pixel and one dimension.
+   function Keys_Of (S : in out Pixel_Sampler; Dimension : Natural)
+     return Keys
+     with Pre => Dimension < Stratified_Dimensions;
+   --  The keys of Dimension of the current pixel, from the cache or
+   --  computed into it.
 
-   function Keys_Of (S : Pixel_Sampler; Dimension : Natural) return Keys is
-      K1 : constant Unsigned_64 :=
-        Random.Mix (S.Pixel_Key xor Unsigned_64 (Dimension + 1) * Golden);
-      K2 : constant Unsigned_64 := Random.Mix (K1);
+   function Keys_Of (S : in out Pixel_Sampler; Dimension : Natural)
+     return Keys
+   is
+      Bit : constant Unsigned_32 := Shift_Left (1, Dimension);
    begin
-      return (A => Low (K1), B => High (K1), C => Low (K2), D => High (K2),
-              Wide => Random.Mix (K2));
+      if (S.Known and Bit) = 0 then
+         declare
+            K1 : constant Unsigned_64 := Random.Mix
+              (S.Pixel_Key xor Unsigned_64 (Dimension + 1) * Golden);
+            K2 : constant Unsigned_64 := Random.Mix (K1);
+         begin
+            S.Cached (Dimension) :=
+              (A => Low (K1), B => High (K1), C => Low (K2), D => High (K2),
+               Wide => Random.Mix (K2));
+            S.Known := S.Known or Bit;
+         end;
+      end if;
+      return S.Cached (Dimension);
    end Keys_Of;
 
    function Jitter (K : Keys; J : Natural; Axis : Unsigned_64)
@@ -207,6 +222,7 @@ package body M_Dart.Samplers is
             S.Pixel_Key := Golden;
             --  0 marks "not computed".
          end if;
+         S.Known := 0;
       end if;
       S.Index := Index;
       S.Dimension := 0;

@@ -155,12 +155,22 @@ package M_Dart.Samplers is
 
    function Permute (I, Length : Natural; Key : Bits_32) return Natural
      with Pre => I < Length and then Length <= 2 ** 30,
-          Post => Permute'Result < Length;
+          Post => Permute'Result < Length,
+          Inline;
    --  Element I of a pseudo-random permutation of 0 .. Length - 1 drawn by
    --  Key (Kensler 2013: an invertible hash on the next power of two,
    --  cycle-walked into the range).
 
 private
+
+   type Keys is record
+      A, B, C, D : Bits_32;
+      Wide       : Random.Unsigned_64;
+   end record;
+   --  The independent hashes of one pixel and one dimension: the keys of
+   --  its permutations (A .. D) and of its jitters (Wide).
+
+   type Key_Cache is array (0 .. Stratified_Dimensions - 1) of Keys;
 
    type Pixel_Sampler is record
       Kind          : Sampler_Kind := Random_Sampler;
@@ -173,6 +183,11 @@ private
       Dimension     : Natural := 0;
       Pixel_Key     : Random.Unsigned_64 := 0;
       --  A hash of (seed, X, Y): the root of every scrambling of the pixel.
+      Known         : Interfaces.Unsigned_32 := 0;
+      Cached        : Key_Cache;
+      --  Bit D of Known: Cached (D) holds the keys of dimension D of the
+      --  current pixel (they do not depend on the sample index, so the
+      --  samples of a pixel compute them once).  Cleared with a new pixel.
       Has_Fallback  : Boolean := False;
       Fallback      : Random.Generator;
       --  The uniform stream of the current pixel sample, made on first
