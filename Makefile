@@ -57,7 +57,7 @@ examples: build
 	$(BIN)/release/ch16_radiosity scenes/cornell_radiosity.mdart 256
 	cd build && ../$(BIN)/release/ch15_blobs 1000 320
 
-SCENES := ch07_spheres preview sphere box cylinder cone torus plane disk rectangle triangle csg mesh tour spheres glass_mirror dof panorama fisheye soft_shadows ao spot hdr_sky textures planet bumps textured_mesh cornell glass_hdr cornell_radiosity room_radiosity drops blob_dent blob_csg gyroid
+SCENES := ch07_spheres preview sphere box cylinder cone torus plane disk rectangle triangle csg mesh tour spheres glass_mirror dof panorama fisheye soft_shadows ao spot hdr_sky textures planet bumps textured_mesh cornell glass_hdr cornell_radiosity room_radiosity room_curved_radiosity drops blob_dent blob_csg gyroid cluster_tiles
 
 # The HDR sky of scenes/hdr_sky.mdart (committed; remade when the script
 # changes).
@@ -91,7 +91,10 @@ images: build scenes/textures/sky.hdr scenes/textures/tiles.png scenes/textures/
 	if command -v montage >/dev/null; then montage build/bounce_0*.png -tile 8x1 -geometry +0+0 docs/images/bounce_strip.png; fi
 	$(BIN)/release/mdart render scenes/drip.mdart -q --frames 0..11 --resolution 150x200 -o build/drip_%02d.png
 	if command -v montage >/dev/null; then montage build/drip_*.png -tile 12x1 -geometry +0+0 docs/images/drip_strip.png; fi
-	for s in cornell_radiosity room_radiosity; do \
+	for k in 0 1 2 3; do $(BIN)/release/mdart render scenes/cluster_tiles.mdart -q --tile $$k/4 -o build/cluster_tile_$$k.mdpart || exit 1; done
+	$(BIN)/release/mdart merge -o build/cluster_tiles.ppm build/cluster_tile_*.mdpart
+	cd tools && python3 tile_bands.py ../build/cluster_tiles.ppm ../build/cluster_tile_*.mdpart ../docs/images/cluster_tiles.png
+	for s in cornell_radiosity room_radiosity room_curved_radiosity; do \
 	  $(BIN)/release/mdart render scenes/$$s.mdart -q --integrator path --spp 64 -o docs/images/scene_$${s}_path.png || exit 1; \
 	done
 	for s in $(FENCE_SAMPLERS); do \

@@ -46,10 +46,15 @@ package body Cli_Values is
       Parsed            : out Parsed_Arguments;
       Preview_Shorthand : Boolean := False)
       return Boolean
+   is (Parse (Parser, Arguments_After_Command (Preview_Shorthand), Parsed));
+
+   function Parse
+     (Parser    : in out Argument_Parser;
+      Arguments : XString_Array;
+      Parsed    : out Parsed_Arguments)
+      return Boolean
    is
       use Ada.Text_IO;
-      Arguments  : constant XString_Array :=
-        Arguments_After_Command (Preview_Shorthand);
       Wants_Help : Boolean := False;
       OK         : Boolean;
    begin

@@ -23,6 +23,14 @@ package Cli_Values is
    --  mistake, Opt_Parse's one line on standard error and False (--help
    --  stays on standard output).
 
+   function Parse
+     (Parser    : in out Argument_Parser;
+      Arguments : GNATCOLL.Strings.XString_Array;
+      Parsed    : out Parsed_Arguments)
+      return Boolean;
+   --  The same for the words Arguments (an empty array stands, as for
+   --  Opt_Parse, for the whole command line).
+
    type Frame_Range is record
       Given       : Boolean := False;
       First, Last : Natural := 0;

@@ -1,4 +1,5 @@
 with Ada.Command_Line;
+with Ada.Containers.Vectors;
 with Ada.Directories;
 with Ada.Exceptions;
 with Ada.Strings.Fixed;
@@ -8,6 +9,7 @@ with Cli_Values;
 with GNAT.Expect;
 with GNAT.OS_Lib;
 with GNATCOLL.Opt_Parse;    use GNATCOLL.Opt_Parse;
+with GNATCOLL.Strings;
 with M_Dart.Images;
 with M_Dart.Images.Files;
 with M_Dart.Rendering.Parts;
@@ -143,7 +145,9 @@ package body Mdart_Cluster is
         (Help         => "Render a scene on a cluster: write a job array"
                          & " script (one task per tile, or per frame and"
                          & " tile) and a merge script, and submit them"
-                         & " (Slurm's sbatch).",
+                         & " (Slurm's sbatch).  Every other option (--spp,"
+                         & " --integrator, --tone-map, ...) goes to each"
+                         & " task's mdart render.",
          Command_Name => "mdart submit");
 
       package Scene is new Parse_Positional_Arg
@@ -190,34 +194,103 @@ package body Mdart_Cluster is
         (Parser, "", "--frames", "an animation's frames A..B",
          Frame_Range, Convert => To_Frames, Default_Val => (others => <>));
 
-      package Spp is new Parse_Option
-        (Parser, "", "--spp", "passed to every mdart render of the job",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-      package Size is new Parse_Option
-        (Parser, "", "--resolution", "passed to every render (WxH)",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-      package Integrator is new Parse_Option
-        (Parser, "", "--integrator", "passed to every render",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-      package Sampler is new Parse_Option
-        (Parser, "", "--sampler", "passed to every render",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-      package Seed is new Parse_Option
-        (Parser, "", "--seed", "passed to every render",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-      package Passes is new Parse_Option
-        (Parser, "", "--passes", "passed to every render",
-         Unbounded_String, Convert => To_Word,
-         Default_Val => Null_Unbounded_String);
-
       package Dry_Run is new Parse_Flag
         (Parser, "", "--dry-run", "only write the scripts");
    end Submit_Options;
+
+   function Takes_Value (Name : String) return Boolean is
+     (Name in "--engine" | "--tasks" | "-o" | "--output" | "--partition"
+            | "--time" | "--cpus-per-task" | "--dir" | "--frames");
+   --  The options of submit itself that take a value.
+
+   function Is_Submit_Flag (Name : String) return Boolean is
+     (Name in "--dry-run" | "-h" | "--help");
+
+   function Is_Render_Flag (Name : String) return Boolean is
+     (Name in "-q" | "--quiet" | "--resume");
+   --  The render options that take no value.
+
+   function Refusal (Name : String) return String is
+     (if Name in "--tile" | "--region" | "--frame"
+      then Name & " is what submit gives each task"
+      elsif Name = "--threads"
+      then "--threads is set from --cpus-per-task"
+      elsif Name in "--time-limit" | "--aov"
+      then "a partial render takes no " & Name
+      elsif Name in "--preview" | "--preview-hold" | "--checkpoint"
+                  | "--resume"
+      then Name & " has no use in a batch task"
+      elsif Name in "--save-radiosity" | "--stats"
+      then "every task would write the " & Name & " file"
+      else "");
+   --  Why a render option cannot be passed to the tasks ("" when it can).
+
+   package Word_Vectors is new Ada.Containers.Vectors
+     (Positive, GNATCOLL.Strings.XString, GNATCOLL.Strings."=");
+
+   function To_Array (V : Word_Vectors.Vector)
+     return GNATCOLL.Strings.XString_Array
+   is
+      Result : GNATCOLL.Strings.XString_Array (1 .. Natural (V.Length));
+   begin
+      for I in Result'Range loop
+         Result (I) := V.Element (I);
+      end loop;
+      return Result;
+   end To_Array;
+
+   procedure Split
+     (Words          : GNATCOLL.Strings.XString_Array;
+      Own, Forwarded : out Word_Vectors.Vector;
+      Problem        : out Unbounded_String)
+   is
+      use GNATCOLL.Strings;
+      I : Positive := Words'First;
+   begin
+      Own.Clear;
+      Forwarded.Clear;
+      Problem := Null_Unbounded_String;
+      while I <= Words'Last loop
+         declare
+            Word  : constant String := To_String (Words (I));
+            Equal : constant Natural := Ada.Strings.Fixed.Index (Word, "=");
+            Name  : constant String :=
+              (if Equal > 0 then Word (Word'First .. Equal - 1) else Word);
+            Next  : constant Boolean := Equal = 0 and then I < Words'Last;
+            --  Whether the next word is this option's value.
+         begin
+            if Word'Length < 2 or else Word (Word'First) /= '-' then
+               Own.Append (Words (I));
+            elsif Takes_Value (Name) then
+               Own.Append (Words (I));
+               if Next then
+                  I := I + 1;
+                  Own.Append (Words (I));
+               end if;
+            elsif Is_Submit_Flag (Name) then
+               Own.Append (Words (I));
+            elsif Refusal (Name) /= "" then
+               Problem := To_Unbounded_String
+                 ("mdart submit: " & Name & ": " & Refusal (Name));
+               return;
+            elsif Name in "-q" | "--quiet" then
+               null;
+               --  The tasks are quiet anyway.
+            else
+               Forwarded.Append (Words (I));
+               if Next and then not Is_Render_Flag (Name) then
+                  I := I + 1;
+                  Forwarded.Append (Words (I));
+               end if;
+            end if;
+         end;
+         I := I + 1;
+      end loop;
+   end Split;
+   --  Share the words after `submit` between submit's own options and
+   --  positional argument (Own) and the render options for the tasks
+   --  (Forwarded, with their values, in order); Problem: the line to print
+   --  for a render option submit cannot forward.
 
    function Executable return String is
       Name : constant String := Ada.Command_Line.Command_Name;
@@ -313,12 +386,33 @@ package body Mdart_Cluster is
 
    function Submit return Status is
       use Submit_Options;
-      LF     : constant Character := ASCII.LF;
-      Parsed : Parsed_Arguments;
+      LF        : constant Character := ASCII.LF;
+      Parsed    : Parsed_Arguments;
+      Own, Forwarded : Word_Vectors.Vector;
+      Problem   : Unbounded_String;
+      Extra     : Unbounded_String;
+      --  The forwarded words, each shell-quoted, separated by spaces.
    begin
-      if not Parse (Parser, Parsed) then
+      Split (Cli_Values.Arguments_After_Command, Own, Forwarded, Problem);
+      if Length (Problem) > 0 then
+         Put_Line (Standard_Error, To_String (Problem));
+         return 2;
+      elsif Own.Is_Empty then
+         Put_Line (Standard_Error, "mdart submit: a scene file is needed");
+         return 2;
+      elsif not Cli_Values.Parse (Parser, To_Array (Own), Parsed) then
+         return 2;
+      elsif not Mdart_Commands.Valid_Render_Options (To_Array (Forwarded))
+      then
+         Put_Line (Standard_Error, "mdart submit: the options after the"
+                   & " scene that are not submit's go to mdart render,"
+                   & " which refuses them");
          return 2;
       end if;
+      for W of Forwarded loop
+         Append (Extra, (if Length (Extra) > 0 then " " else "")
+                 & Quote (GNATCOLL.Strings.To_String (W)));
+      end loop;
       if To_String (Engine.Get (Parsed)) /= "slurm" then
          Put_Line (Standard_Error, "mdart submit: --engine slurm is needed"
                    & " (the one engine there is; docs/partial-renders.md"
@@ -338,7 +432,6 @@ package body Mdart_Cluster is
          Scene_Name : constant String := To_String (Scene.Get (Parsed));
          Out_Name : constant String := To_String (Output.Get (Parsed));
          Dir_Name : constant String := To_String (Job_Dir.Get (Parsed));
-         Extra    : Unbounded_String;
       begin
          if not Ada.Directories.Exists (Scene_Name)
            or else Ada.Directories.Kind (Scene_Name)
@@ -346,11 +439,6 @@ package body Mdart_Cluster is
          then
             Put_Line (Standard_Error, Scene_Name & ": error: not found");
             return 1;
-         elsif not Is_Safe (Scene_Name) then
-            Put_Line (Standard_Error, "mdart submit: the scene's name has"
-                      & " characters the scripts do not quote: "
-                      & Scene_Name);
-            return 2;
          elsif F.Given and then F.Last > F.First
            and then Ada.Strings.Fixed.Index (Out_Name, "%") = 0
          then
@@ -363,22 +451,6 @@ package body Mdart_Cluster is
                       & Array_Size'Image & ", above 100000");
             return 2;
          end if;
-         declare
-            procedure Pass_On (Name : String; Value : Unbounded_String) is
-            begin
-               if Length (Value) > 0 then
-                  Append (Extra, (if Length (Extra) > 0 then " " else "")
-                          & Name & " " & To_String (Value));
-               end if;
-            end Pass_On;
-         begin
-            Pass_On ("--spp", Spp.Get (Parsed));
-            Pass_On ("--resolution", Size.Get (Parsed));
-            Pass_On ("--integrator", Integrator.Get (Parsed));
-            Pass_On ("--sampler", Sampler.Get (Parsed));
-            Pass_On ("--seed", Seed.Get (Parsed));
-            Pass_On ("--passes", Passes.Get (Parsed));
-         end;
          Ada.Directories.Create_Path (Dir_Name);
          Ada.Directories.Create_Path (Dir_Name & "/parts");
          Ada.Directories.Create_Path (Dir_Name & "/logs");
@@ -407,7 +479,13 @@ package body Mdart_Cluster is
               & "OUT=" & Quote (Out_Path) & LF
               & "PARTS=" & Quote (Dir & "/parts") & LF
               & "TILES=" & Trim (N) & LF
-              & "RENDER_OPTIONS=" & Quote (To_String (Extra)) & LF
+              & "# The options of mdart submit's command line that are not"
+              & " its own," & LF
+              & "# for every mdart render, one shell word each:" & LF
+              & "RENDER_OPTIONS=(" & To_String (Extra) & ")" & LF
+              & "# Relative file names in them are seen from the folder"
+              & " submit ran in:" & LF
+              & "cd " & Quote (Ada.Directories.Current_Directory) & LF
               & (if F.Given
                  then "FIRST=" & Trim (F.First) & LF
                       & "LAST=" & Trim (F.Last) & LF
@@ -444,7 +522,8 @@ package body Mdart_Cluster is
                       & "TILE=$(( ID % TILES ))" & LF
                       & "# The frame's clock is (FRAME - FIRST) / (LAST -"
                       & " FIRST), as in one render of --frames." & LF
-                      & "exec ""$MDART"" render ""$SCENE"" $RENDER_OPTIONS"
+                      & "exec ""$MDART"" render ""$SCENE"""
+                      & " ${RENDER_OPTIONS[@]+""${RENDER_OPTIONS[@]}""}"
                       & " --quiet --threads ""$THREADS"""
                       & " --frames ""$FIRST..$LAST"" --frame ""$FRAME"""
                       & (if N = 1
@@ -453,7 +532,8 @@ package body Mdart_Cluster is
                               & " -o ""$PARTS/frame_${FRAME}_tile_$TILE"
                               & ".mdpart""")
                       & LF
-                 else "exec ""$MDART"" render ""$SCENE"" $RENDER_OPTIONS"
+                 else "exec ""$MDART"" render ""$SCENE"""
+                      & " ${RENDER_OPTIONS[@]+""${RENDER_OPTIONS[@]}""}"
                       & " --quiet --threads ""$THREADS"""
                       & " --tile ""$ID/$TILES"""
                       & " -o ""$PARTS/tile_$ID.mdpart""" & LF);

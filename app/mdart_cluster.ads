@@ -23,6 +23,11 @@ package Mdart_Cluster is
    --  array script (task i renders tile i/N; with --frames, task i renders
    --  tile i mod N of frame A + i / N) and a merge script, submit both
    --  with sbatch (the merge with --dependency=afterok on the array) and
-   --  print the job ids.  --dry-run only writes the scripts.
+   --  print the job ids.  --dry-run only writes the scripts.  Every option
+   --  that is not submit's own goes, with its value, in order and
+   --  shell-quoted, to each task's mdart render, after render's parser
+   --  has accepted it; those a task cannot take (--tile, --region,
+   --  --frame, --threads, --time-limit, --aov, --preview, --checkpoint,
+   --  --resume, --save-radiosity, --stats) are refused (status 2).
 
 end Mdart_Cluster;

@@ -308,6 +308,17 @@ package body Mdart_Commands is
            & " e.g. 0/4, got '" & Text & "'";
    end To_Tile;
 
+   function To_Split (Text : String) return Boolean is
+   begin
+      if Text = "cost" then
+         return True;
+      elsif Text = "rows" then
+         return False;
+      end if;
+      raise Opt_Parse_Error with "expected cost or rows, got '" & Text & "'";
+   end To_Split;
+   --  --tile-split: True for bands of near-equal cost.
+
    type Region_Option is record
       Given  : Boolean := False;
       Region : M_Dart.Rendering.Pixel_Region;
@@ -460,6 +471,12 @@ package body Mdart_Commands is
          & " merge",
          Tile_Option, Convert => To_Tile, Default_Val => (others => <>));
 
+      package Tile_Split is new Parse_Option
+        (Parser, "", "--tile-split", "how --tile cuts the picture: cost"
+         & " (the default: bands of near-equal estimated cost, the same in"
+         & " every task) or rows (bands of equal numbers of rows)",
+         Boolean, Convert => To_Split, Default_Val => True);
+
       package Region is new Parse_Option
         (Parser, "", "--region", "render only the pixels X0,Y0,X1,Y1 (X1"
          & " and Y1 exclusive) and write a partial render (MDPART)",
@@ -517,6 +534,15 @@ package body Mdart_Commands is
    is (Cli_Values.Parse (Parser, Parsed, Preview_Shorthand => True));
    --  Parse the arguments after the command word; on a mistake, one line on
    --  standard error and False.
+
+   function Valid_Render_Options
+     (Words : GNATCOLL.Strings.XString_Array) return Boolean
+   is
+      Parsed : Parsed_Arguments;
+   begin
+      return Words'Length = 0
+        or else Cli_Values.Parse (Render_Options.Parser, Words, Parsed);
+   end Valid_Render_Options;
 
    procedure Print_Error (Message : String) is
    begin
@@ -764,17 +790,6 @@ package body Mdart_Commands is
    --  Pattern with its first %d or %0Nd (N < 100) replaced by Frame; ""
    --  when it has none.
 
-   function Bytes_Text (Data : M_Dart.Images.Byte_Array) return String is
-      use type Ada.Streams.Stream_Element_Offset;
-   begin
-      return S : String (1 .. Data'Length) do
-         for I in S'Range loop
-            S (I) := Character'Val
-              (Data (Data'First + Ada.Streams.Stream_Element_Offset (I - 1)));
-         end loop;
-      end return;
-   end Bytes_Text;
-
    function Render_Part
      (Parsed     : Parsed_Arguments;
       Scene_Path : String;
@@ -809,7 +824,14 @@ package body Mdart_Commands is
                          & " rows of the picture");
             return 2;
          end if;
-         R := Parts.Tile_Region ((T.Index, T.Count), Width, Height);
+         if Tile_Split.Get (Parsed) then
+            Accelerate (W);
+            R := Parts.Balanced_Tile_Region
+              ((T.Index, T.Count), Width,
+               Parts.Estimate_Costs (W, Width, Height));
+         else
+            R := Parts.Tile_Region ((T.Index, T.Count), Width, Height);
+         end if;
       else
          R := Region.Get (Parsed).Region;
          if R.X1 > Width or else R.Y1 > Height then
@@ -847,17 +869,21 @@ package body Mdart_Commands is
          Unused : Rendering.AOV_Pictures;
          Header : Parts.Part_Header;
       begin
-         --  The hash: the scene file's bytes, then every setting after the
-         --  command line's overrides (but the output's name), the passes
-         --  and the animation time.
+         --  The hash: the digest of every file the scene loader read (the
+         --  scene, its includes, meshes, textures...), then every setting
+         --  after the command line's overrides (but the output's name),
+         --  the passes and the animation time.
          Hashed.Output := Null_Unbounded_String;
-         Key := Parts.Hash (Bytes_Text (Images.Read_File (Scene_Path)));
+         Key := Parts.Hash (Scenes.Input_Digest (W));
          Key := Parts.Hash (Hashed'Image, Key);
          Key := Parts.Hash
            ("passes=" & Passes.Get (Parsed)'Image & " clock="
             & Time.Clock'Image & " frame=" & Time.Frame'Image, Key);
          Canvas.Initialize (Width, Height);
-         Accelerate (W);
+         if not (T.Given and then Tile_Split.Get (Parsed)) then
+            Accelerate (W);
+            --  (Else built already, for the cost estimate.)
+         end if;
          Rendering.Render
            (W, Canvas, Stats,
             (Time_Limit => 0.0, Passes => Passes.Get (Parsed)),
@@ -924,20 +950,23 @@ package body Mdart_Commands is
          end if;
          --  A resumable render is progressive (one pass of the scene's
          --  samples if no --passes or --time-limit), so that it keeps its
-         --  sums.
+         --  sums; one pass gives the single-pass render's picture, bit for
+         --  bit (at 1 sample per pixel too: the pixel's centre).
          if not Rendering.Is_Progressive (Plan) then
             Plan.Passes := 1;
          end if;
          Control.Make_Resumable
            (Mdart_Live.State_Path (Path),
             Mdart_Live.Key
-              (Scene_Path, Mdart_Live.Settings_Words (Scene_Path)),
+              (Scenes.Input_Digest (W),
+               Mdart_Live.Settings_Words (Scene_Path)),
             Checkpoint.Get (Parsed));
          if Resume.Get (Parsed) then
             Control.Load
               (Mdart_Live.State_Path (Path),
                Mdart_Live.Key
-                 (Scene_Path, Mdart_Live.Settings_Words (Scene_Path)));
+                 (Scenes.Input_Digest (W),
+                  Mdart_Live.Settings_Words (Scene_Path)));
          end if;
       end if;
       Mdart_Live.Start_Viewers
@@ -962,7 +991,13 @@ package body Mdart_Commands is
                 & " far to " & Path
                 & (if Control.Saved
                    then " and its state to " & Control.Path
-                        & " (continue with the same command and --resume)"
+                        & " (" & Trim (Long_Long_Integer
+                                         (Control.Whole_Passes))
+                        & " whole passes and"
+                        & Control.Pixels_Ahead'Image & " of"
+                        & Control.Pixel_Count'Image
+                        & " pixels of the next; continue with the same"
+                        & " command and --resume)"
                    elsif Control.Is_Resumable then ""
                    else " (not resumable: render with --checkpoint SECONDS"
                         & " to keep a state file)"));

@@ -2,6 +2,8 @@
 --  command line (after the command word) and returns the exit status:
 --  0 success, 1 bad input or failed output, 2 bad command-line use.
 
+with GNATCOLL.Strings;
+
 package Mdart_Commands is
 
    subtype Status is Integer range 0 .. 130;
@@ -16,6 +18,11 @@ package Mdart_Commands is
    --               [--checkpoint SECONDS] [--resume]
    --  Without a scene, the built-in scene of book chapter 7.  Options
    --  override the scene's settings.
+
+   function Valid_Render_Options
+     (Words : GNATCOLL.Strings.XString_Array) return Boolean;
+   --  Whether mdart render accepts the words Words (options and their
+   --  values); when not, Opt_Parse's one line on standard error.
 
    function Check return Status;
    --  mdart check SCENE.mdart: parse and validate the scene and print a

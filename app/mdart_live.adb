@@ -1,7 +1,6 @@
 with Ada.Command_Line;
 with Ada.Interrupts;
 with Ada.Interrupts.Names;
-with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded; use Ada.Strings.Unbounded;
 with Interfaces.C;
@@ -9,7 +8,6 @@ with GNAT.SHA256;
 with M_Dart;
 with M_Dart.Graphics.Checkpoints;
 with M_Dart.Graphics.Terminal_Views;
-with M_Dart.Images;
 with Mdart_Window;
 
 package body Mdart_Live is
@@ -52,8 +50,8 @@ package body Mdart_Live is
          if Count = 1 then
             M_Dart.Rendering.Control.Request_Stop;
             Write_Error
-              (ASCII.CR & ASCII.LF & "mdart: interrupted: finishing the"
-               & " tiles under way (interrupt again to quit at once,"
+              (ASCII.CR & ASCII.LF & "mdart: interrupted: stopping at the"
+               & " next sample (interrupt again to quit at once,"
                & " writing nothing)" & ASCII.CR & ASCII.LF);
          else
             if M_Dart.Graphics.Terminal_Views.Is_Running then
@@ -80,15 +78,13 @@ package body Mdart_Live is
    end Install_Handlers;
 
    function Key
-     (Scene_Path : String; Arguments : String)
+     (Inputs : String; Arguments : String)
       return M_Dart.Rendering.Control.State_Key
    is
       Context : GNAT.SHA256.Context := GNAT.SHA256.Initial_Context;
-      Scene   : constant M_Dart.Images.Byte_Array :=
-        M_Dart.Images.Read_File (Scene_Path);
    begin
       GNAT.SHA256.Update (Context, "M-DART " & M_Dart.Version & ASCII.LF);
-      GNAT.SHA256.Update (Context, Ada.Streams.Stream_Element_Array (Scene));
+      GNAT.SHA256.Update (Context, "inputs " & Inputs);
       GNAT.SHA256.Update (Context, ASCII.LF & Arguments);
       return GNAT.SHA256.Digest (Context);
    end Key;

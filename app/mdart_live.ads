@@ -30,11 +30,13 @@ package Mdart_Live is
    --  The state file of a render whose picture is Output.
 
    function Key
-     (Scene_Path : String; Arguments : String)
+     (Inputs : String; Arguments : String)
       return M_Dart.Rendering.Control.State_Key;
-   --  The SHA-256 (hexadecimal) of the M-DART version, the bytes of the
-   --  scene file and Arguments (the command-line words that decide the
-   --  picture, one per line): what a state file must match to be resumed.
+   --  The SHA-256 (hexadecimal) of the M-DART version, Inputs (the digest
+   --  of every file the scene loader read, Scenes.Input_Digest: the scene,
+   --  its includes, meshes, pictures) and Arguments (the command-line
+   --  words that decide the picture, one per line): what a state file
+   --  must match to be resumed.
 
    function Settings_Words (Scene_Path : String) return String;
    --  The words of the command line after `render`, one per line, but the

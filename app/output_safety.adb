@@ -1,5 +1,6 @@
 with Ada.Strings.Fixed;
 with GNAT.OS_Lib;
+with M_Dart.Limits;
 
 package body Output_Safety is
 
@@ -34,35 +35,31 @@ package body Output_Safety is
    end Refusal;
 
    function Size_Refusal (Width, Height : Positive) return String is
+      use M_Dart.Limits;
       Pixels : constant Long_Long_Integer :=
         Long_Long_Integer (Width) * Long_Long_Integer (Height);
-      Value  : GNAT.OS_Lib.String_Access :=
-        GNAT.OS_Lib.Getenv ("M_DART_MAX_PIXELS");
-      Given  : constant String := Value.all;
-      Limit  : Long_Long_Integer := Default_Max_Pixels;
       function Image (N : Long_Long_Integer) return String is
         (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));
-   begin
-      GNAT.OS_Lib.Free (Value);
-      if Given /= "" then
-         begin
-            Limit := Long_Long_Integer'Value (Given);
-         exception
-            when Constraint_Error =>
-               return "mdart render: error: M_DART_MAX_PIXELS=" & Given
-                 & " is not a whole number";
-         end;
-      end if;
-      if Pixels <= Limit then
-         return "";
-      end if;
-      return "mdart render: error: a picture of " & Image
-        (Long_Long_Integer (Width)) & "x" & Image (Long_Long_Integer (Height))
-        & " (" & Image (Pixels) & " pixels, about"
+      Size   : constant String :=
+        "a picture of " & Image (Long_Long_Integer (Width)) & "x"
+        & Image (Long_Long_Integer (Height)) & " (" & Image (Pixels)
+        & " pixels, about"
         & Long_Long_Integer'Image
             ((Pixels * Bytes_Per_Pixel + 2 ** 29) / 2 ** 30)
-        & " GB of memory) is larger than the limit of " & Image (Limit)
-        & " pixels; set M_DART_MAX_PIXELS to raise it";
+        & " GB of memory)";
+   begin
+      if Problem /= "" then
+         return "mdart render: error: " & Problem;
+      elsif Exceeds (Picture_Pixels, Pixels) then
+         return "mdart render: error: " & Size
+           & " is larger than the limit of " & Image (Value (Picture_Pixels))
+           & " pixels; " & Hint (Picture_Pixels);
+      elsif Exceeds (Memory_Bytes, Pixels * Bytes_Per_Pixel) then
+         return "mdart render: error: " & Size & " needs more than the"
+           & " memory limit of " & Image (Value (Memory_Bytes)) & " bytes; "
+           & Hint (Memory_Bytes);
+      end if;
+      return "";
    end Size_Refusal;
 
 end Output_Safety;

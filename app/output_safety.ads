@@ -12,10 +12,10 @@ package Output_Safety is
    --  "./a.mdart", "a.mdart" and a link to it match)
    --  or an existing folder is refused.
 
-   Default_Max_Pixels : constant := 2 ** 28;
-   --  The largest picture render makes by default (268 million pixels,
-   --  e.g. 16384 x 16384, about 20 GB of buffers); the environment
-   --  variable M_DART_MAX_PIXELS raises or lowers it.
+   --  The largest picture render makes is M_Dart.Limits.Picture_Pixels
+   --  (by default 2^28, 268 million pixels, e.g. 16384 x 16384, about
+   --  20 GB of buffers; the environment variable M_DART_MAX_PIXELS raises
+   --  or lowers it), and its buffers must fit Limits.Memory_Bytes.
 
    Bytes_Per_Pixel : constant := 80;
    --  The memory a rendered pixel costs, all buffers together (the
@@ -23,9 +23,11 @@ package Output_Safety is
    --  the estimate behind the limit's message.
 
    function Size_Refusal (Width, Height : Positive) return String;
-   --  "" when a picture of Width x Height pixels is within the limit
-   --  (Default_Max_Pixels or $M_DART_MAX_PIXELS); otherwise one line
-   --  "mdart render: error: ..." giving the size, the memory it would
-   --  need and how to raise the limit.  Checked before any allocation.
+   --  "" when a picture of Width x Height pixels is within the limits
+   --  (Limits.Picture_Pixels, and Bytes_Per_Pixel a pixel within
+   --  Limits.Memory_Bytes) and every M_DART_MAX_... variable is valid;
+   --  otherwise one line "mdart render: error: ..." giving the size, the
+   --  memory it would need and the variable that raises the limit (or
+   --  the invalid variable).  Checked before any allocation.
 
 end Output_Safety;

@@ -272,8 +272,9 @@ def mdart_features(mdart):
 SUMMARY = re.compile(r"([0-9]+) camera rays in\s+([0-9.eE+-]+) s on\s+([0-9]+) threads")
 
 
-def mdart_once(mdart, scene, threads, feats, timeout, extra=(), out_ext=".png"):
-    name = os.path.splitext(os.path.basename(scene))[0]
+def mdart_once(mdart, scene, threads, feats, timeout, extra=(), out_ext=".png",
+               tag=""):
+    name = os.path.splitext(os.path.basename(scene))[0] + tag
     out = os.path.join(OUTDIR, f"{name}-mdart-t{threads}{out_ext}")
     cmd = [mdart, "render", scene, "-o", out, "--threads", str(threads)]
     stats_file = None
@@ -298,6 +299,30 @@ def mdart_once(mdart, scene, threads, feats, timeout, extra=(), out_ext=".png"):
                           "render_seconds": float(m.group(2)),
                           "threads": int(m.group(3))}
     return res
+
+
+def mdart_pair(mdart, scene, feats, timeout, extra=()):
+    """Two 1-thread renders of scene started together: their render times.
+
+    Nothing is shared between the two processes, so their slow-down against
+    a render alone is the machine's (two vCPUs sharing a core or a clock,
+    memory bandwidth), not M-DART's: 2 x alone / together is the best
+    2-thread speed-up any renderer can reach here."""
+    import threading
+    runs = [None, None]
+
+    def one(k):
+        runs[k] = mdart_once(mdart, scene, 1, feats, timeout, extra=extra,
+                             tag=f"-pair{k}")
+    workers = [threading.Thread(target=one, args=(k,)) for k in (0, 1)]
+    for w in workers:
+        w.start()
+    for w in workers:
+        w.join()
+    if not all(r is not None and ok(r) for r in runs):
+        return None
+    times = [times_of(r).get("render_seconds") for r in runs]
+    return times if all(times) else None
 
 
 def mdart_best(mdart, scene, threads, feats, reps, timeout):
@@ -554,11 +579,20 @@ def main():
                 rs = times_of(r).get("render_seconds")
                 if rs and (best[threads] is None or rs < best[threads]):
                     best[threads] = rs
+        # The machine's own ceiling: two independent 1-thread renders at once.
+        pair_best = None
+        for _ in range(max(args.reps, 1)):
+            pair = mdart_pair(mdart, os.path.join(BENCH, f"{name}.mdart"), feats,
+                              args.timeout, extra=("--spp", str(args.scaling_spp)))
+            if pair and (pair_best is None or max(pair) < pair_best):
+                pair_best = max(pair)
         results[name]["scaling"] = {"spp": args.scaling_spp, "render_1": best[1],
-                                    "render_2": best[2]}
+                                    "render_2": best[2], "pair_1": pair_best}
         if best[1] and best[2]:
             log(f"bench: scaling {name} at {args.scaling_spp} spp: {best[1]:.3f} s /"
-                f" {best[2]:.3f} s = {best[1] / best[2]:.2f}")
+                f" {best[2]:.3f} s = {best[1] / best[2]:.2f}"
+                + (f"; two 1-thread renders at once take {pair_best:.3f} s each:"
+                   f" machine ceiling {2 * best[1] / pair_best:.2f}" if pair_best else ""))
 
     # The peers.
     peers = {"povray": None, "mitsuba": None}
@@ -688,20 +722,25 @@ def main():
     else:
         target("BVH build of 10^6 triangles < 1.0 s (2 threads)", "SKIP",
                "no build time (mdart render --stats not there yet)")
-    speedups, worst = [], None
+    speedups, worst, ceilings = [], None, []
     for name in results:
         sc = results[name].get("scaling", {})
         if sc.get("render_1") and sc.get("render_2"):
             s = sc["render_1"] / sc["render_2"]
             speedups.append(f"{name} {s:.2f}")
             worst = s if worst is None else min(worst, s)
+            if sc.get("pair_1"):
+                ceilings.append(f"{name} {2 * sc['render_1'] / sc['pair_1']:.2f}")
     if worst is None:
         target("2 threads ≥ 1.85 × 1 thread, every scene (render time)", "SKIP", "no times")
     else:
         target("2 threads ≥ 1.85 × 1 thread, every scene (render time)",
                "PASS" if worst >= 1.85 and len(speedups) == len(results) else "FAIL",
                ", ".join(speedups) + f" (renders of {args.scaling_spp} spp, best of"
-               f" {max(args.reps, 1)})")
+               f" {max(args.reps, 1)})"
+               + ("; the machine's ceiling (2 × one 1-thread render alone / two"
+                  " 1-thread renders at once): " + ", ".join(ceilings)
+                  if ceilings else ""))
     if "rss" in big:
         tri = results["disp_1e6"]["scene"]["triangles"]
         bpt = big["rss"] / tri
@@ -739,7 +778,7 @@ def main():
         a, b = res["mdart"].get(1, {}), res["mdart"].get(2, {})
         prims = f"{sc['triangles']} tri" if sc["triangles"] else f"{sc['primitives']} spheres"
         if "error" in b or "error" in a:
-            rows1.append([name, prims] + ["error"] * 11)
+            rows1.append([name, prims] + ["error"] * 12)
             continue
         if b.get("source") == "stats":
             load = b.get("load_total")
@@ -749,6 +788,8 @@ def main():
         scl = res.get("scaling", {})
         sp = scl["render_1"] / scl["render_2"] if scl.get("render_1") and \
             scl.get("render_2") else None
+        ceil = 2 * scl["render_1"] / scl["pair_1"] if scl.get("render_1") and \
+            scl.get("pair_1") else None
         spw = a["wall"] / b["wall"]
         bpt = b["rss"] / sc["triangles"] if sc["triangles"] else None
         net = (b["rss"] - baseline_rss) / sc["triangles"] \
@@ -758,13 +799,15 @@ def main():
             fmt(b.get("render_seconds")),
             fmt(a["rays_per_second"] / 1e6 if a.get("rays_per_second") else None),
             fmt(b["rays_per_second"] / 1e6 if b.get("rays_per_second") else None),
-            fmt(sp, 2) + "×" if sp else "–", fmt(spw, 2) + "×",
+            fmt(sp, 2) + "×" if sp else "–",
+            fmt(ceil, 2) + "×" if ceil else "–", fmt(spw, 2) + "×",
             fmt(b["rss"] / 2**20, 3), fmt(bpt, 3) if bpt else "–",
             fmt(net, 3) if net is not None else "–"])
     load_head = "load s" if feats["stats"] else "load+build s"
     table1 = md_table(["scene", "size", load_head, "build s", "render 1T s", "render 2T s",
                        "Mrays/s 1T", "Mrays/s 2T",
-                       f"speed-up render ({args.scaling_spp} spp)", "speed-up wall",
+                       f"speed-up render ({args.scaling_spp} spp)",
+                       "machine ceiling", "speed-up wall",
                        "peak MiB", "bytes/tri", "net bytes/tri"], rows1)
     rows2 = []
     for name, res in results.items():

@@ -1,3 +1,5 @@
+with M_Dart.Limits;
+
 package body M_Dart.Images.Codecs is
 
    use type Ada.Streams.Stream_Element_Offset;
@@ -12,6 +14,23 @@ package body M_Dart.Images.Codecs is
    begin
       return (if S (S'First) = ' ' then S (S'First + 1 .. S'Last) else S);
    end Decimal;
+
+   function Memory_Refusal
+     (Width, Height, Bytes_Per_Pixel : Long_Long_Integer) return String
+   is
+      Needed : constant Long_Long_Integer :=
+        Width * Height * Bytes_Per_Pixel;
+      --  At most 2^32 x 2^32 x 16 / 2^4: the readers check the sizes
+      --  (2^31 - 1 each, 2^28 pixels) first.
+   begin
+      if not Limits.Exceeds (Limits.Memory_Bytes, Needed) then
+         return "";
+      end if;
+      return "a " & Decimal (Width) & " x " & Decimal (Height)
+        & " image needs " & Decimal (Needed) & " bytes of memory, more"
+        & " than the limit of " & Decimal (Limits.Value (Limits.Memory_Bytes))
+        & "; " & Limits.Hint (Limits.Memory_Bytes);
+   end Memory_Refusal;
 
    function To_Bytes (S : String) return Byte_Array is
    begin

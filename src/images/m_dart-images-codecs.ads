@@ -29,6 +29,14 @@ private package M_Dart.Images.Codecs is
    function Decimal (N : Long_Long_Integer) return String;
    --  N in decimal, without the leading space of 'Image.
 
+   function Memory_Refusal
+     (Width, Height, Bytes_Per_Pixel : Long_Long_Integer) return String;
+   --  "" when a decoded picture of Width x Height pixels of
+   --  Bytes_Per_Pixel bytes is within the memory limit
+   --  (Limits.Memory_Bytes); otherwise what a Format_Error says: "a W x H
+   --  image needs N bytes of memory, more than the limit of L; set
+   --  M_DART_MAX_MEMORY to raise it".
+
    function To_Bytes (S : String) return Byte_Array;
    --  The characters of S as bytes, with bounds 1 .. S'Length.
 

@@ -310,6 +310,11 @@ package body M_Dart.Images.HDR is
       then
          Fail (P, "image size" & Width'Image & " x" & Height'Image
                & " is too large (the limit is 2^28 pixels)");
+      elsif Memory_Refusal (Long_Long_Integer (Width),
+                            Long_Long_Integer (Height), 12) /= ""
+      then
+         Fail (P, Memory_Refusal (Long_Long_Integer (Width),
+                                  Long_Long_Integer (Height), 12));
       elsif Long_Long_Integer (Width) * Long_Long_Integer (Height)
               > Max_Pixels_Per_Byte
                 * Long_Long_Integer (Offset'Max (0, Data'Last - P + 1))

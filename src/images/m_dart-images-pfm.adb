@@ -170,6 +170,11 @@ package body M_Dart.Images.PFM is
          then
             Fail (P, "image size" & Width'Image & " x" & Height'Image
                   & " is too large (the limit is 2^28 pixels)");
+         elsif Memory_Refusal (Long_Long_Integer (Width),
+                               Long_Long_Integer (Height), 12) /= ""
+         then
+            Fail (P, Memory_Refusal (Long_Long_Integer (Width),
+                                     Long_Long_Integer (Height), 12));
          end if;
          P := P + 1;  --  The single whitespace character after the scale.
          Needed := 4 * Long_Long_Integer (C) * Long_Long_Integer (Width)

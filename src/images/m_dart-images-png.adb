@@ -374,6 +374,11 @@ package body M_Dart.Images.PNG is
                   then
                      Fail (P + 8, "image size" & W'Image & " x" & H'Image
                            & " is too large (the limit is 2^28 pixels)");
+                  elsif Memory_Refusal
+                    (Long_Long_Integer (W), Long_Long_Integer (H), 4) /= ""
+                  then
+                     Fail (P + 8, Memory_Refusal
+                       (Long_Long_Integer (W), Long_Long_Integer (H), 4));
                   end if;
                   Width := Natural (W);
                   Height := Natural (H);

@@ -165,6 +165,11 @@ package body M_Dart.Images.PPM is
          then
             Fail (P, "image size" & Width'Image & " x" & Height'Image
                   & " is too large (the limit is 2^28 pixels)");
+         elsif Memory_Refusal (Long_Long_Integer (Width),
+                               Long_Long_Integer (Height), 3) /= ""
+         then
+            Fail (P, Memory_Refusal (Long_Long_Integer (Width),
+                                     Long_Long_Integer (Height), 3));
          elsif Max_Val = 0 then
             Fail (P, "maxval 0 (it must be 1 .. 65535)");
          end if;

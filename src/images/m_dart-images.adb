@@ -1,4 +1,5 @@
 with Ada.Streams.Stream_IO;
+with Ada.Strings.Unbounded;
 with Ada.Unchecked_Deallocation;
 with GNAT.OS_Lib;
 
@@ -166,6 +167,9 @@ package body M_Dart.Images is
       FD   : File_Descriptor;
       Next : Ada.Streams.Stream_Element_Offset := Data'First;
       Ok, Closed, Renamed : Boolean := True;
+      Failure : Ada.Strings.Unbounded.Unbounded_String;
+      --  Why the write or the fsync failed (errno at once).
+      use Ada.Strings.Unbounded;
    begin
       if Is_Directory (Path) then
          raise Output_Error with Path & ": is a folder, not a file name";
@@ -180,18 +184,29 @@ package body M_Dart.Images is
             Count : constant Integer := Integer
               (Ada.Streams.Stream_Element_Offset'Min
                  (Chunk, Data'Last - Next + 1));
+            Done  : constant Integer := Write (FD, Data (Next)'Address, Count);
          begin
-            Ok := Write (FD, Data (Next)'Address, Count) = Count;
-            Next := Next + Ada.Streams.Stream_Element_Offset (Count);
+            --  A short write (the disk filling up) is followed by another,
+            --  which fails with the reason (ENOSPC).
+            Ok := Done > 0;
+            if Ok then
+               Next := Next + Ada.Streams.Stream_Element_Offset (Done);
+            else
+               Failure := To_Unbounded_String (Errno_Message);
+            end if;
          end;
       end loop;
       --  On the disk before the rename, so that a crash or a power cut
       --  leaves the old file or the new one, never a truncated one.
-      Ok := Ok and then Fsync (FD) = 0;
+      if Ok and then Fsync (FD) /= 0 then
+         Ok := False;
+         Failure := To_Unbounded_String (Errno_Message);
+      end if;
       Close (FD, Closed);
       if not (Ok and Closed) then
          declare
-            Reason : constant String := Errno_Message;
+            Reason : constant String :=
+              (if Ok then Errno_Message else To_String (Failure));
          begin
             Delete_File (Temp, Renamed);
             raise Output_Error with Path & ": write failed: " & Reason

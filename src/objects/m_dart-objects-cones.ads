@@ -42,6 +42,18 @@ package M_Dart.Objects.Cones is
    overriding function Contains (Obj : Cone; P : Point3D) return Boolean;
    overriding function Kind_Name (Obj : Cone) return String is ("cone");
 
+   function Unit_Placement (Obj : Cone)
+     return Transformations.Transformation;
+   --  The frame from the unit cone (radius 1 at y = 0, Top_Ratio at
+   --  y = 1) to the cone's space (what radiosity's meshing tessellates).
+
+   function Top_Ratio (Obj : Cone) return LARGE_FLOAT;
+   --  The radius at y = 1 of the unit cone (>= 0; above 1 for a frustum
+   --  widening upwards).
+
+   function Is_Open (Obj : Cone) return Boolean;
+   --  Whether it has no caps.
+
 private
    type Cone is new Object with record
       Frame : Transformations.Transformation;
@@ -51,4 +63,9 @@ private
       --  The frame goes from Top to Base (Base_Radius = 0).
       Box   : Bounding_Box;
    end record;
+
+   function Unit_Placement (Obj : Cone)
+     return Transformations.Transformation is (Obj.Frame);
+   function Top_Ratio (Obj : Cone) return LARGE_FLOAT is (Obj.Ratio);
+   function Is_Open (Obj : Cone) return Boolean is (Obj.Open);
 end M_Dart.Objects.Cones;

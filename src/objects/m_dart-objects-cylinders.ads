@@ -41,6 +41,14 @@ package M_Dart.Objects.Cylinders is
    overriding function Kind_Name (Obj : Cylinder) return String is
      ("cylinder");
 
+   function Unit_Placement (Obj : Cylinder)
+     return Transformations.Transformation;
+   --  The frame from the unit cylinder (x² + z² = 1, 0 <= y <= 1) to the
+   --  cylinder's space (what radiosity's meshing tessellates).
+
+   function Is_Open (Obj : Cylinder) return Boolean;
+   --  Whether it has no caps.
+
 private
    type Cylinder is new Object with record
       Frame  : Transformations.Transformation;
@@ -48,4 +56,8 @@ private
       Open   : Boolean;
       Box    : Bounding_Box;
    end record;
+
+   function Unit_Placement (Obj : Cylinder)
+     return Transformations.Transformation is (Obj.Frame);
+   function Is_Open (Obj : Cylinder) return Boolean is (Obj.Open);
 end M_Dart.Objects.Cylinders;

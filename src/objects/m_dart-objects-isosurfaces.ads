@@ -83,6 +83,9 @@ package M_Dart.Objects.Isosurfaces is
    function Value (Obj : Isosurface; P : Point3D) return LARGE_FLOAT;
    --  f (P), the program's value.
 
+   function Threshold (Obj : Isosurface) return LARGE_FLOAT;
+   --  The threshold of the surface f = threshold.
+
    overriding function Intersect
      (Obj : Isosurface; R : Ray; T_Min, T_Max : LARGE_FLOAT;
       Hit : in out Hit_Record) return Boolean;
@@ -112,5 +115,8 @@ private
       Lipschitz : LARGE_FLOAT;
       Diagonal  : LARGE_FLOAT;
    end record;
+
+   function Threshold (Obj : Isosurface) return LARGE_FLOAT is
+     (Obj.Threshold);
 
 end M_Dart.Objects.Isosurfaces;

@@ -42,8 +42,15 @@ package M_Dart.Objects.Tori is
    overriding function Contains (Obj : Torus; P : Point3D) return Boolean;
    overriding function Kind_Name (Obj : Torus) return String is ("torus");
 
+   function Major_Radius (Obj : Torus) return LARGE_FLOAT;
+   function Minor_Radius (Obj : Torus) return LARGE_FLOAT;
+   --  The radius of the core circle, and of the tube.
+
 private
    type Torus is new Object with record
       Major, Minor : LARGE_FLOAT;
    end record;
+
+   function Major_Radius (Obj : Torus) return LARGE_FLOAT is (Obj.Major);
+   function Minor_Radius (Obj : Torus) return LARGE_FLOAT is (Obj.Minor);
 end M_Dart.Objects.Tori;

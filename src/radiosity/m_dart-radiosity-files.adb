@@ -110,6 +110,9 @@ package body M_Dart.Radiosity.Files is
       Add (Unsigned_64 (Scenes.Form_Factor_Method'Pos (Set.Form_Factor)));
       Add (Unsigned_64 (Scenes.Radiosity_Solver'Pos (Set.Solver)));
       Add (Unsigned_64 (Set.Subdivide));
+      --  The bytes of the meshes and pictures the scene read (a texture's
+      --  or environment image's texels do not all show in the patches).
+      Add (Scenes.Input_Digest (W, Data_Only => True));
       return H;
    end Scene_Hash;
 

@@ -17,8 +17,11 @@ with M_Dart.Scenes;
 --  the reflectance and emission of its material), the lights, the
 --  environment and background, and the radiosity settings that change the
 --  solution (patch_size, iterations, tolerance, form_factor, solver,
---  subdivide) — not the camera, the resolution, the samples nor the
---  display settings (final_gather, gather).  A file whose hash is not the
+--  subdivide), and the digest of the data files the scene read (meshes,
+--  MTL libraries, pictures: Scenes.Input_Digest with Data_Only) — not the
+--  camera, the resolution, the samples nor the display settings
+--  (final_gather, gather), so that a change of view in the scene file
+--  (or an include) keeps the solution.  A file whose hash is not the
 --  scene's is refused.
 
 package M_Dart.Radiosity.Files is

@@ -20,6 +20,38 @@ package body M_Dart.Radiosity.Form_Factors is
    procedure Free is new Ada.Unchecked_Deallocation
      (Color_Array, Color_Array_Access);
 
+   -------------------
+   -- Surface_Point --
+   -------------------
+
+   procedure Surface_Point
+     (W      : Scenes.World;
+      S      : Solution;
+      P      : Patch;
+      From   : Point3D;
+      Start  : out Point3D;
+      Normal : out Vector3D;
+      Traced : in out Long_Long_Integer)
+   is
+      Hit : Hit_Record;
+      H   : constant LARGE_FLOAT := S.Lookup_Height;
+   begin
+      Start := From;
+      Normal := P.Normal;
+      if P.Sag > 0.0 then
+         Traced := Traced + 1;
+         if W.Root.Intersect (Make_Ray (From + P.Normal * H, -P.Normal),
+                              0.0, 3.0 * H, Hit)
+         then
+            Start := Hit.Point;
+            Normal := To_Vector (Integrators.Ray_Cast.Leaving_Side
+                                   (Hit.Geometric_Normal, P.Normal));
+         else
+            Start := From + P.Normal * H;
+         end if;
+      end if;
+   end Surface_Point;
+
    -----------------
    -- Compute_Row --
    -----------------
@@ -48,35 +80,54 @@ package body M_Dart.Radiosity.Form_Factors is
       procedure Shoot (From : Point3D; Direction : Vector3D;
                        Weight : LARGE_FLOAT)
       is
-         Origin : constant Point3D :=
-           From + P.Normal * Integrators.Ray_Cast.Offset (From);
-         R : constant Ray := Make_Ray (Origin, Direction);
-         Found  : Boolean;
-         J      : Positive;
-         T, B1, B2 : LARGE_FLOAT;
-         Tri    : Natural;
+         Start  : Point3D;
+         Normal : Vector3D;
+         Hit    : Hit_Record;
       begin
-         Trace (S, R, 0.0, Infinity, Found, J, T, Tri, B1, B2);
-         Traced := Traced + 1;
-         if Found
-           and then T < Cover_Offsets * Integrators.Ray_Cast.Offset (From)
-         then
-            --  The point is covered (a box standing on a floor): it is
-            --  not part of the visible patch.
-            Hidden := Hidden + Weight;
-            return;
-         end if;
-         Total := Total + Weight;
-         if Found and then J /= I then
-            if Weights (J) = 0.0 then
-               Count := Count + 1;
-               Touched (Count) := J;
+         Surface_Point (W, S, P, From, Start, Normal, Traced);
+         declare
+            Lift : constant LARGE_FLOAT := Integrators.Ray_Cast.Offset (Start);
+            R    : constant Ray := Make_Ray (Start + Normal * Lift, Direction);
+         begin
+            Traced := Traced + 1;
+            if not W.Root.Intersect (R, 0.0, Infinity, Hit) then
+               Total := Total + Weight;
+               if W.Environment.Present then
+                  Sky_Sum := Sky_Sum
+                    + Integrators.Ray_Cast.Escaped (W, Direction) * Weight;
+               end if;
+               return;
+            elsif Hit.T < Cover_Offsets * Lift then
+               --  The point is covered (a box standing on a floor): it is
+               --  not part of the visible patch.
+               Hidden := Hidden + Weight;
+               return;
             end if;
-            Weights (J) := Weights (J) + Weight;
-         elsif not Found and then W.Environment.Present then
-            Sky_Sum := Sky_Sum
-              + Integrators.Ray_Cast.Escaped (W, Direction) * Weight;
-         end if;
+            Total := Total + Weight;
+            declare
+               Facing : constant Vector3D :=
+                 To_Vector (Integrators.Ray_Cast.Leaving_Side
+                              (Hit.Geometric_Normal, -Direction));
+               Found  : Boolean;
+               J      : Positive;
+               T, B1, B2 : LARGE_FLOAT;
+               Tri    : Natural;
+            begin
+               --  The patch under the true hit, on the side the ray came
+               --  from (none: a plane beyond its clipped square; the
+               --  light is lost).
+               Trace (S, Make_Ray (Hit.Point + Facing * S.Lookup_Height,
+                                   -Facing),
+                      0.0, 3.0 * S.Lookup_Height, Found, J, T, Tri, B1, B2);
+               if Found and then J /= I then
+                  if Weights (J) = 0.0 then
+                     Count := Count + 1;
+                     Touched (Count) := J;
+                  end if;
+                  Weights (J) := Weights (J) + Weight;
+               end if;
+            end;
+         end;
       end Shoot;
 
    begin
@@ -208,13 +259,19 @@ package body M_Dart.Radiosity.Form_Factors is
       Visible := Total / (Total + Hidden);
    end Compute_Row;
 
-   -----------------
-   -- Compute_All --
-   -----------------
+   function Corner_Area (P : Patch) return LARGE_FLOAT is
+     (Make_Patch (P.Corners, P.Sides, P.Normal, P.Reflectance, P.Emission,
+                  P.Surface, P.Depth, P.Sag).Area);
+   --  P's area from its corners (its Area may be a visible area).
 
-   procedure Compute_All
+   ------------------
+   -- Compute_Some --
+   ------------------
+
+   procedure Compute_Some
      (W       : Scenes.World;
       S       : in out Solution;
+      Which   : Flag_Array;
       Method  : Scenes.Form_Factor_Method;
       Rays    : Positive;
       Seed    : Random.Unsigned_64;
@@ -222,6 +279,7 @@ package body M_Dart.Radiosity.Form_Factors is
       Traced  : in out Long_Long_Integer)
    is
       N : constant Natural := Patch_Count (S);
+      Wanted : Natural := 0;
 
       protected Work is
          procedure Take (I : out Natural);
@@ -238,6 +296,9 @@ package body M_Dart.Radiosity.Form_Factors is
       protected body Work is
          procedure Take (I : out Natural) is
          begin
+            while Next <= N and then not Which (Next) loop
+               Next := Next + 1;
+            end loop;
             if Next > N or else Problem /= null then
                I := 0;
             else
@@ -260,8 +321,8 @@ package body M_Dart.Radiosity.Form_Factors is
          is (Problem);
       end Work;
 
-      Rows : constant Row_Array_Access := new Row_Array'(1 .. N => null);
-      Sky  : constant Color_Array_Access := new Color_Array'(1 .. N => Black);
+      Rows : Row_Array renames S.Rows.all;
+      Sky  : Color_Array renames S.Sky.all;
 
       type Weight_Access is access Weight_Array;
       type Index_Access is access Index_Array;
@@ -276,6 +337,7 @@ package body M_Dart.Radiosity.Form_Factors is
          Touched : Index_Access := new Index_Array'(1 .. N => 1);
          Mine    : Long_Long_Integer := 0;
          I       : Natural;
+         Row     : Row_Access;
          Visible : LARGE_FLOAT;
       begin
          loop
@@ -286,9 +348,11 @@ package body M_Dart.Radiosity.Form_Factors is
                (if Method = Scenes.Ray_Cast_Form_Factors
                   and then not Is_Black (S.Patches (I).Emission)
                 then Rays * Emitter_Boost else Rays),
-               Seed, Weights.all, Touched.all, Rows (I), Sky (I), Visible,
+               Seed, Weights.all, Touched.all, Row, Sky (I), Visible,
                Mine);
-            S.Patches (I).Area := S.Patches (I).Area
+            Free (Rows (I));
+            Rows (I) := Row;
+            S.Patches (I).Area := Corner_Area (S.Patches (I))
               * LARGE_FLOAT'Max (Visible, Least_Visible);
          end loop;
          Work.Done (Mine);
@@ -302,20 +366,16 @@ package body M_Dart.Radiosity.Form_Factors is
       end Worker;
 
    begin
-      if S.Rows /= null then
-         for I in S.Rows'Range loop
-            Free (S.Rows (I));
-         end loop;
-         Free (S.Rows);
-      end if;
-      Free (S.Sky);
-      S.Rows := Rows;
-      S.Sky := Sky;
-      if N = 0 then
+      for I in Which'Range loop
+         if Which (I) then
+            Wanted := Wanted + 1;
+         end if;
+      end loop;
+      if Wanted = 0 then
          return;
       end if;
       declare
-         Pool : array (1 .. Positive'Min (Threads, N)) of Worker;
+         Pool : array (1 .. Positive'Min (Threads, Wanted)) of Worker;
          pragma Unreferenced (Pool);
       begin
          null;
@@ -324,6 +384,34 @@ package body M_Dart.Radiosity.Form_Factors is
          Ada.Exceptions.Reraise_Occurrence (Work.Failure.all);
       end if;
       Traced := Traced + Work.Rays_Total;
+   end Compute_Some;
+
+   -----------------
+   -- Compute_All --
+   -----------------
+
+   procedure Compute_All
+     (W       : Scenes.World;
+      S       : in out Solution;
+      Method  : Scenes.Form_Factor_Method;
+      Rays    : Positive;
+      Seed    : Random.Unsigned_64;
+      Threads : Positive;
+      Traced  : in out Long_Long_Integer)
+   is
+      N : constant Natural := Patch_Count (S);
+   begin
+      if S.Rows /= null then
+         for I in S.Rows'Range loop
+            Free (S.Rows (I));
+         end loop;
+         Free (S.Rows);
+      end if;
+      Free (S.Sky);
+      S.Rows := new Row_Array'(1 .. N => null);
+      S.Sky := new Color_Array'(1 .. N => Black);
+      Compute_Some (W, S, [1 .. N => True], Method, Rays, Seed, Threads,
+                    Traced);
    end Compute_All;
 
    ------------

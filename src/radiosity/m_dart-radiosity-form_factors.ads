@@ -2,12 +2,16 @@ with M_Dart.Scenes;
 
 --  Form factors (book chapter 16): F_ij, the fraction of the light leaving
 --  patch i (uniformly over it, diffusely) that arrives at patch j.  Both
---  methods find the rows of F by casting rays from patch i into the
---  patches' BVH (Radiosity.Trace, visibility included: the first patch
---  met facing the ray is the one that receives), so a row sums to 1 less
---  the share of rays that leave the scene; those rays see the environment,
---  which gives the patch's Sky (the background lights nothing, as in the
---  path tracer).
+--  methods find the rows of F by casting rays from patch i (from the true
+--  surface under it, Surface_Point) into the scene's own geometry and
+--  acceleration structure (W.Root.Intersect: visibility against the true,
+--  curved objects, so a curved occluder shadows exactly); the patch that
+--  receives is the one under the true hit, on the side the ray arrives
+--  from (found in the patches' BVH by a short ray along the normal, as
+--  Radiosity.Lookup does).  A row sums to 1 less the share of rays that
+--  leave the scene (or hit a plane beyond its clipped square); those that
+--  leave see the environment, which gives the patch's Sky (the background
+--  lights nothing, as in the path tracer).
 --
 --  Ray_Cast_Form_Factors  area-to-hemisphere Monte Carlo: Rays rays, each
 --     from a point of patch i (stratified over it) in a cosine-weighted
@@ -37,6 +41,23 @@ package M_Dart.Radiosity.Form_Factors is
    Least_Visible : constant := 1.0E-3;
    --  Compute_All makes each patch's Area its visible area: the area
    --  times Visible, at least Least_Visible times the area.
+
+   procedure Surface_Point
+     (W      : Scenes.World;
+      S      : Solution;
+      P      : Patch;
+      From   : Point3D;
+      Start  : out Point3D;
+      Normal : out Vector3D;
+      Traced : in out Long_Long_Integer);
+   --  Where rays leaving the point From of patch P start on the true
+   --  surface: From itself and P.Normal for a flat patch (Sag 0); for a
+   --  chord of a curved surface, the first point of W's geometry met by a
+   --  ray from From + h P.Normal along -P.Normal within 3 h (h =
+   --  S.Lookup_Height) and its geometric normal turned to P.Normal's side
+   --  (one ray, counted in Traced), or From + h P.Normal and P.Normal when
+   --  there is none.  The caller moves Start off along Normal by
+   --  Ray_Cast.Offset.
 
    type Weight_Array is array (Positive range <>) of LARGE_FLOAT;
    type Index_Array is array (Positive range <>) of Positive;
@@ -82,6 +103,27 @@ package M_Dart.Radiosity.Form_Factors is
    --  pool of Threads tasks taking patches from a shared counter (each
    --  row drawn from its own random stream: the same for any Threads).
    --  An exception in a task is raised again here.
+
+   type Flag_Array is array (Positive range <>) of Boolean;
+
+   procedure Compute_Some
+     (W       : Scenes.World;
+      S       : in out Solution;
+      Which   : Flag_Array;
+      Method  : Scenes.Form_Factor_Method;
+      Rays    : Positive;
+      Seed    : Random.Unsigned_64;
+      Threads : Positive;
+      Traced  : in out Long_Long_Integer)
+     with Pre => S.Rows /= null and then S.Sky /= null
+                 and then S.Rows'Length = Patch_Count (S)
+                 and then S.Sky'Length = Patch_Count (S)
+                 and then Which'First = 1
+                 and then Which'Last = Patch_Count (S);
+   --  As Compute_All for the rows I with Which (I) only (each replacing
+   --  the row there, its Sky and its patch's Area, made the visible part
+   --  of the area of its corners); the other rows are left as they are.
+   --  Adaptive subdivision computes the rows of the new patches so.
 
    function Factor (S : Solution; I, J : Positive) return LARGE_FLOAT
      with Pre => S.Rows /= null and then I <= Patch_Count (S)

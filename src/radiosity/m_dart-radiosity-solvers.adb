@@ -60,21 +60,26 @@ package body M_Dart.Radiosity.Solvers is
             P      : Patch renames S.Patches (I);
             Direct : RGB_Color := Black;
             Open   : array (Points'Range (1)) of Boolean := [others => True];
+            Start  : array (Points'Range (1)) of Point3D;
+            Normal : array (Points'Range (1)) of Vector3D;
             Seen   : Natural := 0;
          begin
             if not W.Lights.Is_Empty then
-               --  The points a box standing on the patch covers do not
-               --  count (as in Form_Factors.Compute_Row).
+               --  The points on the true surface (Form_Factors.
+               --  Surface_Point); those a box standing on the patch covers
+               --  do not count (as in Form_Factors.Compute_Row).
                for K in Points'Range (1) loop
+                  Form_Factors.Surface_Point
+                    (W, S, P, Point_On (P, Points (K, 1), Points (K, 2)),
+                     Start (K), Normal (K), Traced);
                   declare
-                     Q : constant Point3D :=
-                       Point_On (P, Points (K, 1), Points (K, 2));
+                     Q : constant Point3D := Start (K);
                   begin
                      Traced := Traced + 1;
-                     Open (K) := not Occluded
-                       (S, Make_Ray (Q + P.Normal
-                                       * Integrators.Ray_Cast.Offset (Q),
-                                     P.Normal),
+                     Open (K) := not W.Root.Occluded
+                       (Make_Ray (Q + Normal (K)
+                                    * Integrators.Ray_Cast.Offset (Q),
+                                  Normal (K)),
                         0.0, Form_Factors.Cover_Offsets
                                * Integrators.Ray_Cast.Offset (Q));
                      if Open (K) then
@@ -90,8 +95,7 @@ package body M_Dart.Radiosity.Solvers is
                   if Light.Kind /= Lights.Ambient then
                      for K in Points'Range (1) loop
                         declare
-                           Q  : constant Point3D :=
-                             Point_On (P, Points (K, 1), Points (K, 2));
+                           Q  : constant Point3D := Start (K);
                            Used : constant Boolean := Open (K);
                            In_Light : constant Lights.Incident_Light :=
                              Lights.Illuminate (Light, Q);
@@ -102,9 +106,9 @@ package body M_Dart.Radiosity.Solvers is
                              (In_Light.Irradiance)
                            then
                               Traced := Traced + 1;
-                              if not Occluded
-                                (S, Make_Ray
-                                   (Q + P.Normal
+                              if not W.Root.Occluded
+                                (Make_Ray
+                                   (Q + Normal (K)
                                       * Integrators.Ray_Cast.Offset (Q),
                                     In_Light.Direction),
                                  0.0,
@@ -286,10 +290,11 @@ package body M_Dart.Radiosity.Solvers is
    -- Refined --
    -------------
 
-   function Refined (S : Solution; Max_Depth : Natural)
-     return Patch_Vectors.Vector
+   function To_Split (S : Solution; Max_Depth : Natural)
+     return Form_Factors.Flag_Array
    is
-      Result : Patch_Vectors.Vector;
+      Result : Form_Factors.Flag_Array (1 .. Patch_Count (S)) :=
+        [others => False];
       Mean   : LARGE_FLOAT := 0.0;
       Area   : LARGE_FLOAT := 0.0;
    begin
@@ -314,10 +319,28 @@ package body M_Dart.Radiosity.Solvers is
                   Sum := Sum + Y;
                end;
             end loop;
-            if P.Depth < Max_Depth and then Is_Black (P.Emission)
+            Result (I) := P.Depth < Max_Depth and then Is_Black (P.Emission)
+              and then P.Area > 0.0
               and then High - Low > Split_Contrast
-                 * LARGE_FLOAT'Max (Sum / LARGE_FLOAT (P.Sides), 0.05 * Mean)
-            then
+                 * LARGE_FLOAT'Max (Sum / LARGE_FLOAT (P.Sides), 0.05 * Mean);
+         end;
+      end loop;
+      return Result;
+   end To_Split;
+   --  Which patches of S Refined splits.
+
+   function Refined (S : Solution; Max_Depth : Natural)
+     return Patch_Vectors.Vector
+   is
+      Result : Patch_Vectors.Vector;
+      Split_Them : constant Form_Factors.Flag_Array :=
+        To_Split (S, Max_Depth);
+   begin
+      for I in 1 .. Patch_Count (S) loop
+         declare
+            P : Patch renames S.Patches (I);
+         begin
+            if Split_Them (I) then
                declare
                   Children : Four_Patches;
                begin
@@ -334,16 +357,148 @@ package body M_Dart.Radiosity.Solvers is
       return Result;
    end Refined;
 
-   -----------
-   -- Solve --
-   -----------
-
    procedure Free is new Ada.Unchecked_Deallocation
      (Row_Entry_Array, Row_Access);
    procedure Free is new Ada.Unchecked_Deallocation
      (Row_Array, Row_Array_Access);
    procedure Free is new Ada.Unchecked_Deallocation
      (Color_Array, Color_Array_Access);
+
+   ---------------
+   -- Subdivide --
+   ---------------
+
+   procedure Subdivide
+     (W          : Scenes.World;
+      S          : in out Solution;
+      Max_Depth  : Natural;
+      Rays       : Positive;
+      Threads    : Positive;
+      Split_Count : out Natural)
+   is
+      N         : constant Natural := Patch_Count (S);
+      Split_Them : constant Form_Factors.Flag_Array :=
+        To_Split (S, Max_Depth);
+      New_Index : array (1 .. N) of Positive;
+      --  An unsplit patch's index in the new mesh; a split one's first
+      --  child's (its four children follow each other).
+      Patches   : Patch_Vectors.Vector;
+      Old_Rows  : Row_Array_Access := S.Rows;
+      Old_Sky   : Color_Array_Access := S.Sky;
+      Method    : constant Scenes.Form_Factor_Method :=
+        W.Settings.Form_Factor;
+   begin
+      Split_Count := 0;
+      for I in 1 .. N loop
+         New_Index (I) := Natural (Patches.Length) + 1;
+         if Split_Them (I) then
+            declare
+               Children : Four_Patches;
+            begin
+               Split (S.Patches (I), Children);
+               for C of Children loop
+                  Patches.Append (C);
+               end loop;
+               Split_Count := Split_Count + 1;
+            end;
+         else
+            Patches.Append (S.Patches (I));
+         end if;
+      end loop;
+      if Split_Count = 0 then
+         return;
+      end if;
+      Set_Patches (S, Patches);
+      declare
+         M     : constant Natural := Patch_Count (S);
+         Which : Form_Factors.Flag_Array (1 .. M) := [others => False];
+      begin
+         S.Rows := new Row_Array'(1 .. M => null);
+         S.Sky := new Color_Array'(1 .. M => Black);
+         for I in 1 .. N loop
+            if Split_Them (I) then
+               Which (New_Index (I) .. New_Index (I) + 3) := [others => True];
+            else
+               S.Sky (New_Index (I)) := Old_Sky (I);
+            end if;
+         end loop;
+         Form_Factors.Compute_Some
+           (W, S, Which, Method,
+            (if Method = Scenes.Hemicube
+             then Form_Factors.Hemicube_Resolution else Rays),
+            W.Settings.Seed, Threads, S.Rays_Traced);
+         --  The rows of the patches kept: their factor to a split patch
+         --  shared among its children in proportion to the children's
+         --  factors back to them times their areas (reciprocity, A_c F_ci
+         --  = A_i F_ic, the visibility detail coming from the children's
+         --  new rows), so that the row keeps its sum; by area when no
+         --  child sees the patch back.
+         for I in 1 .. N loop
+            if not Split_Them (I) then
+               declare
+                  Old   : Row_Access := Old_Rows (I);
+                  Me    : constant Positive := New_Index (I);
+                  Count : Natural := 0;
+               begin
+                  for K in Old'Range loop
+                     Count := Count
+                       + (if Split_Them (Positive (Old (K).Target)) then 4
+                          else 1);
+                  end loop;
+                  S.Rows (Me) := new Row_Entry_Array (1 .. Count);
+                  Count := 0;
+                  for K in Old'Range loop
+                     declare
+                        J : constant Positive := Positive (Old (K).Target);
+                        F : constant LARGE_FLOAT :=
+                          LARGE_FLOAT (Old (K).Factor);
+                     begin
+                        if Split_Them (J) then
+                           declare
+                              Back, Areas : LARGE_FLOAT := 0.0;
+                              Share : array (0 .. 3) of LARGE_FLOAT;
+                           begin
+                              for C in 0 .. 3 loop
+                                 Share (C) := S.Patches (New_Index (J) + C).Area
+                                   * Form_Factors.Factor (S, New_Index (J) + C,
+                                                          Me);
+                                 Back := Back + Share (C);
+                                 Areas := Areas
+                                   + S.Patches (New_Index (J) + C).Area;
+                              end loop;
+                              for C in 0 .. 3 loop
+                                 Count := Count + 1;
+                                 S.Rows (Me) (Count) :=
+                                   (Integer_32 (New_Index (J) + C),
+                                    SMALL_FLOAT
+                                      (if Back > 0.0
+                                       then F * Share (C) / Back
+                                       else F * S.Patches (New_Index (J) + C)
+                                                  .Area / Areas));
+                              end loop;
+                           end;
+                        else
+                           Count := Count + 1;
+                           S.Rows (Me) (Count) :=
+                             (Integer_32 (New_Index (J)), Old (K).Factor);
+                        end if;
+                     end;
+                  end loop;
+                  Free (Old);
+               end;
+            else
+               Free (Old_Rows (I));
+            end if;
+         end loop;
+      end;
+      Free (Old_Rows);
+      Free (Old_Sky);
+   end Subdivide;
+
+   -----------
+   -- Solve --
+   -----------
+
 
    procedure Solve
      (W       : Scenes.World;
@@ -369,20 +524,23 @@ package body M_Dart.Radiosity.Solvers is
       S.Hash := Files.Scene_Hash (W, Patches);
       S.Initial_Patches := Natural (Patches.Length);
       Set_Patches (S.all, Patches);
+      declare
+         Stage : constant Ada.Calendar.Time := Ada.Calendar.Clock;
+         use type Ada.Calendar.Time;
+      begin
+         Form_Factors.Compute_All
+           (W, S.all, Set.Form_Factor,
+            (if Set.Form_Factor = Scenes.Hemicube
+             then Form_Factors.Hemicube_Resolution else Rays),
+            Set.Seed, Tasks, S.Rays_Traced);
+         Say (Report, "radiosity:" & Patch_Count (S.all)'Image
+              & " patches, form factors in "
+              & Seconds (Ada.Calendar.Clock - Stage));
+      end;
       for Pass in 0 .. Set.Subdivide loop
          declare
-            Stage : constant Ada.Calendar.Time := Ada.Calendar.Clock;
             E     : Color_Array (1 .. Patch_Count (S.all));
-            use type Ada.Calendar.Time;
          begin
-            Form_Factors.Compute_All
-              (W, S.all, Set.Form_Factor,
-               (if Set.Form_Factor = Scenes.Hemicube
-                then Form_Factors.Hemicube_Resolution else Rays),
-               Set.Seed, Tasks, S.Rays_Traced);
-            Say (Report, "radiosity:" & Patch_Count (S.all)'Image
-                 & " patches, form factors in "
-                 & Seconds (Ada.Calendar.Clock - Stage));
             Initial_Light (W, S.all, E, S.Rays_Traced);
             if Set.Solver = Scenes.Progressive then
                Progressive (S.all, E, Set.Iterations, Set.Tolerance, Report);
@@ -392,13 +550,17 @@ package body M_Dart.Radiosity.Solvers is
             Average_Corners (S.all);
          end;
          exit when Pass = Set.Subdivide;
-         Count := Patch_Count (S.all);
-         Patches := Refined (S.all, Set.Subdivide);
-         exit when Natural (Patches.Length) = Count;
-         Say (Report, "radiosity: subdivision pass" & Natural'Image (Pass + 1)
-              & ":" & Natural'Image ((Natural (Patches.Length) - Count) / 3)
-              & " patches split");
-         Set_Patches (S.all, Patches);
+         declare
+            Stage : constant Ada.Calendar.Time := Ada.Calendar.Clock;
+            use type Ada.Calendar.Time;
+         begin
+            Subdivide (W, S.all, Set.Subdivide, Rays, Tasks, Count);
+            exit when Count = 0;
+            Say (Report, "radiosity: subdivision pass" & Natural'Image (Pass + 1)
+                 & ":" & Count'Image & " patches split, their"
+                 & Natural'Image (4 * Count) & " rows in "
+                 & Seconds (Ada.Calendar.Clock - Stage));
+         end;
       end loop;
       for I in S.Rows'Range loop
          Free (S.Rows (I));

@@ -25,7 +25,11 @@ with M_Dart.Radiosity.Form_Factors;
 --  corner radiances (Average_Corners) differ by more than Split_Contrast
 --  times their mean (shadow edges, light edges) is cut into four, and the
 --  system is made and solved again; N passes at most, so the smallest
---  patches are patch_size / 2^N.
+--  patches are patch_size / 2^N.  Only the rows of the new patches are
+--  cast (Form_Factors.Compute_Some); a kept patch's row keeps its
+--  factors, its factor to a split patch shared among the four children
+--  in proportion to A_c F_ci (the children's new rows read back by
+--  reciprocity), so that its sum is unchanged.
 
 package M_Dart.Radiosity.Solvers is
 
@@ -41,9 +45,10 @@ package M_Dart.Radiosity.Solvers is
                  and then E'Last = Patch_Count (S);
    --  E_i = emission + rho_i (Sky_i + the direct light of W's point, spot
    --  and directional lights: their irradiance times cos theta / pi,
-   --  averaged over four points of the patch, each with a shadow ray into
-   --  the patches; points covered by another patch right above them are
-   --  left out).
+   --  averaged over four points of the patch (moved onto the true
+   --  surface, Form_Factors.Surface_Point), each with a shadow ray into
+   --  the scene's geometry (W.Root.Occluded); points covered by an object
+   --  right above them are left out).
 
    procedure Progressive
      (S          : in out Solution;
@@ -72,6 +77,21 @@ package M_Dart.Radiosity.Solvers is
    --  S's patches with those of sharp change (see the package comment)
    --  and Depth below Max_Depth each replaced by its four children; the
    --  same patches when none is.
+
+   procedure Subdivide
+     (W           : Scenes.World;
+      S           : in out Solution;
+      Max_Depth   : Natural;
+      Rays        : Positive;
+      Threads     : Positive;
+      Split_Count : out Natural)
+     with Pre => S.Rows /= null and then S.Sky /= null;
+   --  One pass of adaptive subdivision of a solved S (its corners
+   --  averaged): the patches Refined splits replaced by their children
+   --  (S's patches, index and rows made anew, radiance black), the rows
+   --  of the children cast (Rays, or the hemicube, by W's form_factor;
+   --  Threads tasks), the others carried over (see the package comment).
+   --  Split_Count: the patches split (0: S is left as it was).
 
    procedure Solve
      (W       : Scenes.World;

@@ -421,13 +421,20 @@ package body M_Dart.Radiosity is
       Sums : Corner_Maps.Map;
       Step : LARGE_FLOAT := LARGE_FLOAT'Last;
 
+      function Cell (V : LARGE_FLOAT) return Interfaces.Integer_64 is
+        (Interfaces.Integer_64
+           (LARGE_FLOAT'Rounding
+              (LARGE_FLOAT'Max (-2.0 ** 62,
+                                LARGE_FLOAT'Min (2.0 ** 62, V / Step)))));
+      --  V's cell; clamped, so that coordinates far beyond 2^62 steps (a
+      --  huge scene, a corrupt radiosity file) share the outermost cells
+      --  instead of overflowing.
+
       function Key (I : Positive; K : Corner_Index) return Corner_Key is
          Q : constant Point3D := S.Patches (I).Corners (K);
       begin
          return (S.Patches (I).Surface,
-                 Interfaces.Integer_64 (LARGE_FLOAT'Rounding (GetX (Q) / Step)),
-                 Interfaces.Integer_64 (LARGE_FLOAT'Rounding (GetY (Q) / Step)),
-                 Interfaces.Integer_64 (LARGE_FLOAT'Rounding (GetZ (Q) / Step)));
+                 Cell (GetX (Q)), Cell (GetY (Q)), Cell (GetZ (Q)));
       end Key;
    begin
       for I in 1 .. Patch_Count (S) loop

@@ -15,18 +15,20 @@ package body M_Dart.Rendering.Control is
    use type Ada.Streams.Stream_Element_Offset;
    use type Interfaces.Unsigned_64;
 
-   Stop_Flag : Boolean := False with Atomic;
-
    Values_Per_Pixel : constant := 8;
+
+   Max_Pixels : constant := Natural'Last / Values_Per_Pixel;
+   --  The most pixels a state holds (its sums are indexed by Natural).
 
    type Value_Array is array (Natural range <>) of LARGE_FLOAT;
    type Value_Access is access Value_Array;
    type Count_Array is array (Natural range <>) of Natural;
+   --  The passes of each pixel.
    type Count_Access is access Count_Array;
    procedure Free is new Ada.Unchecked_Deallocation (Value_Array, Value_Access);
    procedure Free is new Ada.Unchecked_Deallocation (Count_Array, Count_Access);
 
-   Magic : constant String := "MDART-STATE 1" & ASCII.LF;
+   Magic : constant String := "MDART-STATE 2" & ASCII.LF;
 
    type State_Record is record
       Resumable, Loaded, Was_Saved : Boolean := False;
@@ -34,7 +36,8 @@ package body M_Dart.Rendering.Control is
       Key           : State_Key := [others => ' '];
       Every         : Duration := 0.0;
       Last_Save     : Ada.Calendar.Time := Ada.Calendar.Clock;
-      Width, Height, Tile_Size, Per_Pass, Tiles : Natural := 0;
+      Width, Height, Per_Pass : Natural := 0;
+      Time          : Time_Spent;
       Sums          : Value_Access;
       Passes        : Count_Access;
    end record;
@@ -45,8 +48,6 @@ package body M_Dart.Rendering.Control is
    begin
       Stop_Flag := True;
    end Request_Stop;
-
-   function Stop_Requested return Boolean is (Stop_Flag);
 
    procedure Reset is
    begin
@@ -71,7 +72,9 @@ package body M_Dart.Rendering.Control is
    function Path return String is (To_String (State.Path));
    function Saved return Boolean is (State.Was_Saved);
 
-   function Passes_Loaded return Natural is
+   function Spent return Time_Spent is (State.Time);
+
+   function Whole_Passes return Natural is
       Fewest : Natural := Natural'Last;
    begin
       if State.Passes = null or else State.Passes'Length = 0 then
@@ -81,7 +84,24 @@ package body M_Dart.Rendering.Control is
          Fewest := Natural'Min (Fewest, P);
       end loop;
       return Fewest;
-   end Passes_Loaded;
+   end Whole_Passes;
+
+   function Pixels_Ahead return Natural is
+      Fewest : constant Natural := Whole_Passes;
+      Ahead  : Natural := 0;
+   begin
+      if State.Passes /= null then
+         for P of State.Passes.all loop
+            if P > Fewest then
+               Ahead := Ahead + 1;
+            end if;
+         end loop;
+      end if;
+      return Ahead;
+   end Pixels_Ahead;
+
+   function Pixel_Count return Natural is
+     (if State.Passes = null then 0 else State.Passes'Length);
 
    function To_Bits is
      new Ada.Unchecked_Conversion (LARGE_FLOAT, Interfaces.Unsigned_64);
@@ -150,6 +170,26 @@ package body M_Dart.Rendering.Control is
          end if;
          return Natural (V);
       end Count;
+
+      function Finite return LARGE_FLOAT is
+         Bits : constant Interfaces.Unsigned_64 := Unsigned (8);
+      begin
+         if (Interfaces.Shift_Right (Bits, 52) and 16#7FF#) = 16#7FF# then
+            Fail ("malformed state file (a value that is not a number)");
+         end if;
+         return From_Bits (Bits);
+      end Finite;
+      --  The next 64-bit float, checked before it is one (an infinity or
+      --  a NaN is refused).
+
+      function Seconds return Duration is
+         V : constant LARGE_FLOAT := Finite;
+      begin
+         if V < 0.0 or else V > 1.0E9 then
+            Fail ("malformed state file (a time out of range)");
+         end if;
+         return Duration (V);
+      end Seconds;
    begin
       if Text (Magic'Length) /= Magic then
          Fail ("not an M-DART state file");
@@ -160,51 +200,62 @@ package body M_Dart.Rendering.Control is
       end if;
       Free (State.Sums);
       Free (State.Passes);
+      State.Loaded := False;
       State.Width := Count;
       State.Height := Count;
-      State.Tile_Size := Count;
       State.Per_Pass := Count;
-      State.Tiles := Count;
-      if State.Width = 0 or else State.Height = 0 or else State.Tiles = 0
-        or else State.Tile_Size = 0 or else State.Per_Pass = 0
+      if State.Width = 0 or else State.Height = 0
+        or else State.Per_Pass = 0
+        or else State.Per_Pass > Max_Samples_Per_Pixel
         or else State.Width > 2 ** 15 or else State.Height > 2 ** 15
-        or else State.Tiles > State.Width * State.Height
+        or else State.Width * State.Height > Max_Pixels
       then
          Fail ("malformed state file (bad size)");
       end if;
+      State.Time.Total := Seconds;
+      State.Time.Current_Pass := Seconds;
+      State.Time.Last_Pass := Seconds;
       if Data'Last - Next + 1
-        /= Ada.Streams.Stream_Element_Offset
-             (4 * State.Tiles
-              + 8 * Values_Per_Pixel * State.Width * State.Height)
+        /= (4 + 8 * Values_Per_Pixel)
+           * Ada.Streams.Stream_Element_Offset (State.Width)
+           * Ada.Streams.Stream_Element_Offset (State.Height)
       then
+         --  (Counted in 64 bits: 68 bytes a pixel overflow 32 bits from
+         --  about 2**25 pixels.)
          Fail ("truncated or malformed state file (wrong length)");
       end if;
-      State.Passes := new Count_Array (0 .. State.Tiles - 1);
+      State.Passes := new Count_Array (0 .. State.Width * State.Height - 1);
       for P of State.Passes.all loop
          P := Count;
+         if P > Max_Samples_Per_Pixel / State.Per_Pass then
+            Fail ("malformed state file (a pixel with too many passes)");
+         end if;
       end loop;
       State.Sums := new Value_Array
         (0 .. Values_Per_Pixel * State.Width * State.Height - 1);
       for V of State.Sums.all loop
-         V := From_Bits (Unsigned (8));
+         V := Finite;
       end loop;
       State.Loaded := True;
    end Load_File;
 
-   procedure Start
-     (Width, Height, Tile_Size, Samples_Per_Pass, Tiles : Positive) is
+   procedure Start (Width, Height, Samples_Per_Pass : Positive) is
    begin
+      if Long_Long_Integer (Width) * Long_Long_Integer (Height)
+        > Long_Long_Integer (Max_Pixels)
+      then
+         raise State_Error with Path & ": a picture of more than"
+           & Max_Pixels'Image & " pixels cannot keep a state file";
+      end if;
       State.Was_Saved := False;
       State.Last_Save := Ada.Calendar.Clock;
       if State.Loaded then
          if State.Width /= Width or else State.Height /= Height
-           or else State.Tile_Size /= Tile_Size
            or else State.Per_Pass /= Samples_Per_Pass
-           or else State.Tiles /= Tiles
          then
             raise State_Error with Path
-              & ": the state of a render of another size, tiling or"
-              & " samples per pass: refused";
+              & ": the state of a render of another size or samples per"
+              & " pass: refused";
          end if;
          return;
       end if;
@@ -212,16 +263,15 @@ package body M_Dart.Rendering.Control is
       Free (State.Passes);
       State.Width := Width;
       State.Height := Height;
-      State.Tile_Size := Tile_Size;
       State.Per_Pass := Samples_Per_Pass;
-      State.Tiles := Tiles;
-      State.Passes := new Count_Array'(0 .. Tiles - 1 => 0);
+      State.Time := (others => <>);
+      State.Passes := new Count_Array'(0 .. Width * Height - 1 => 0);
       State.Sums := new Value_Array'
         (0 .. Values_Per_Pixel * Width * Height - 1 => 0.0);
    end Start;
 
-   function Tile_Passes (Tile : Natural) return Natural is
-     (State.Passes (Tile));
+   function Pixel_Passes (Pixel : Natural) return Natural is
+     (State.Passes (Pixel));
 
    procedure Get_Sums
      (Pixel : Natural; Sum, Plain : out RGB_Color;
@@ -246,10 +296,15 @@ package body M_Dart.Rendering.Control is
         [Sum.R, Sum.G, Sum.B, Plain.R, Plain.G, Plain.B, Weights, Spread];
    end Put_Sums;
 
-   procedure Put_Tile_Passes (Tile : Natural; Passes : Natural) is
+   procedure Put_Pixel_Passes (Pixel : Natural; Passes : Natural) is
    begin
-      State.Passes (Tile) := Passes;
-   end Put_Tile_Passes;
+      State.Passes (Pixel) := Passes;
+   end Put_Pixel_Passes;
+
+   procedure Put_Spent (Time : Time_Spent) is
+   begin
+      State.Time := Time;
+   end Put_Spent;
 
    function Save_Due return Boolean is
      (State.Every > 0.0
@@ -258,9 +313,9 @@ package body M_Dart.Rendering.Control is
    procedure Save is
       Header : constant String := Magic & State.Key & ASCII.LF;
       Length : constant Ada.Streams.Stream_Element_Offset :=
-        Ada.Streams.Stream_Element_Offset
-          (Header'Length + 4 * 5 + 4 * State.Tiles
-           + 8 * State.Sums'Length);
+        Ada.Streams.Stream_Element_Offset (Header'Length + 4 * 3 + 8 * 3)
+        + 4 * Ada.Streams.Stream_Element_Offset (State.Passes'Length)
+        + 8 * Ada.Streams.Stream_Element_Offset (State.Sums'Length);
       type Bytes_Access is access Images.Byte_Array;
       procedure Free is
         new Ada.Unchecked_Deallocation (Images.Byte_Array, Bytes_Access);
@@ -284,9 +339,10 @@ package body M_Dart.Rendering.Control is
       end loop;
       Put (Interfaces.Unsigned_64 (State.Width), 4);
       Put (Interfaces.Unsigned_64 (State.Height), 4);
-      Put (Interfaces.Unsigned_64 (State.Tile_Size), 4);
       Put (Interfaces.Unsigned_64 (State.Per_Pass), 4);
-      Put (Interfaces.Unsigned_64 (State.Tiles), 4);
+      Put (To_Bits (LARGE_FLOAT (State.Time.Total)), 8);
+      Put (To_Bits (LARGE_FLOAT (State.Time.Current_Pass)), 8);
+      Put (To_Bits (LARGE_FLOAT (State.Time.Last_Pass)), 8);
       for P of State.Passes.all loop
          Put (Interfaces.Unsigned_64 (P), 4);
       end loop;

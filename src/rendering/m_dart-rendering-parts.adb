@@ -3,6 +3,14 @@ with Ada.Streams;
 with Ada.Strings.Fixed;
 with Ada.Unchecked_Conversion;
 with M_Dart.StdTypes; use M_Dart.StdTypes;
+with M_Dart.Bounding_Boxes;
+with M_Dart.Cameras;
+with M_Dart.Integrators.Dispatch;
+with M_Dart.Lights;
+with M_Dart.Math3D;
+with M_Dart.Rays;
+with M_Dart.Samplers;
+with M_Dart.Scenes.Lighting;
 
 package body M_Dart.Rendering.Parts is
 
@@ -49,6 +57,209 @@ package body M_Dart.Rendering.Parts is
    begin
       return (0, Row (Tile.Index), Width, Row (Tile.Index + 1));
    end Tile_Region;
+
+   ----------------
+   -- Tile costs --
+   ----------------
+
+   function Probe_Step (Width, Height : Positive) return Positive is
+      Step : Positive := 8;
+   begin
+      while Long_Long_Integer ((Width + Step - 1) / Step)
+        * Long_Long_Integer ((Height + Step - 1) / Step) > Max_Probes
+      loop
+         Step := Step * 2;
+      end loop;
+      return Step;
+   end Probe_Step;
+
+   function Estimate_Costs
+     (W : Scenes.World; Width, Height : Positive) return Cost_Profile
+   is
+      use type Scenes.Integrator_Kind;
+      Probe  : Scenes.World := W;
+      Step   : constant Positive := Probe_Step (Width, Height);
+      Camera : constant Cameras.Camera :=
+        Scenes.Make_Camera
+          (W.Camera, LARGE_FLOAT (Width) / LARGE_FLOAT (Height));
+      Sampler : Samplers.Pixel_Sampler :=
+        Samplers.Create (Samplers.Random_Sampler, 1, W.Settings.Seed);
+      Result : Cost_Profile ((Height - 1) / Step + 1);
+      Band   : Natural;
+      Heavy  : Natural := 0;
+      Boxes  : array (1 .. Max_Meshes) of Bounding_Boxes.Bounding_Box;
+      Depth  : array (1 .. Max_Meshes) of Long_Long_Integer;
+      --  The members of W.Root with triangles: bounds and ⌈log₂ (1 +
+      --  triangles)⌉, the depth of their hierarchy.
+
+      function Work
+        (R : Rays.Ray; T_Max : LARGE_FLOAT := Rays.Infinity)
+         return Long_Long_Integer
+      is
+         Sum : Long_Long_Integer := 0;
+         T0, T1 : LARGE_FLOAT;
+      begin
+         for I in 1 .. Heavy loop
+            if Bounding_Boxes.Hit (Boxes (I), R, 0.0, T_Max, T0, T1) then
+               Sum := Sum + Depth (I);
+            end if;
+         end loop;
+         return Sum;
+      end Work;
+      --  The traversal work of R up to T_Max: the depth of each mesh whose
+      --  bounds it crosses.
+
+      function Shadow_Work
+        (R : Rays.Ray; Otherwise : Long_Long_Integer) return Long_Long_Integer
+      is
+         use type Lights.Light_Kind;
+         use Math3D;
+         Hit   : Rays.Hit_Record;
+         Sum   : Long_Long_Integer := 0;
+         Count : Long_Long_Integer := 0;
+      begin
+         if Heavy = 0 or else not W.Root.Intersect (R, 0.0, Rays.Infinity, Hit)
+         then
+            return Otherwise;
+         end if;
+         for I in 1 .. Natural (W.Lights.Length) loop
+            declare
+               L : constant Lights.Light := W.Lights.Element (I);
+            begin
+               if L.Kind in Lights.Point | Lights.Spot then
+                  Sum := Sum + Work (Rays.Make_Ray (Hit.Point,
+                                     L.Position - Hit.Point), 1.0);
+                  Count := Count + 1;
+               elsif L.Kind = Lights.Directional then
+                  Sum := Sum + Work (Rays.Make_Ray (Hit.Point, -L.Direction));
+                  Count := Count + 1;
+               end if;
+            end;
+         end loop;
+         return (if Count = 0 then Otherwise else (Sum + Count - 1) / Count);
+      end Shadow_Work;
+      --  The mean work of the segments from R's first hit to the point,
+      --  spot and directional lights (what the shadow rays of its pixel
+      --  cross, for lights of a position or direction); Otherwise when R
+      --  hits nothing or there are no such lights (area lights, an
+      --  environment).
+   begin
+      for I in 1 .. W.Root.Length loop
+         exit when Heavy = Max_Meshes;
+         declare
+            Objects, Triangles : Natural := 0;
+            D : Long_Long_Integer := 0;
+         begin
+            W.Root.Child (I).Count_Primitives (Objects, Triangles);
+            if Triangles > 0 then
+               while 2 ** Natural (D) < Long_Long_Integer (Triangles) + 1 loop
+                  D := D + 1;
+               end loop;
+               Heavy := Heavy + 1;
+               Boxes (Heavy) := W.Root.Child (I).Bounds;
+               Depth (Heavy) := D;
+            end if;
+         end;
+      end loop;
+      Result.Step := Step;
+      Result.Height := Height;
+      if Probe.Settings.Integrator = Scenes.Radiosity then
+         --  Its solution is made (or read) by the render; the probe
+         --  casts rays instead.
+         Probe.Settings.Integrator := Scenes.Ray_Cast;
+      end if;
+      Scenes.Lighting.Prepare (Probe);
+      for B in Result.Band'Range loop
+         Band := B - 1;
+         declare
+            Y   : constant Natural :=
+              Natural'Min (Band * Step + Step / 2, Height - 1);
+            Sum : Long_Long_Integer := 0;
+         begin
+            for Column in 0 .. (Width - 1) / Step loop
+               declare
+                  X        : constant Natural :=
+                    Natural'Min (Column * Step + Step / 2, Width - 1);
+                  Columns  : constant Positive :=
+                    Natural'Min (Step, Width - Column * Step);
+                  U        : constant LARGE_FLOAT :=
+                    (LARGE_FLOAT (X) + 0.5) / LARGE_FLOAT (Width);
+                  V        : constant LARGE_FLOAT :=
+                    (LARGE_FLOAT (Y) + 0.5) / LARGE_FLOAT (Height);
+                  Counters : Integrators.Ray_Counters;
+                  R        : Rays.Ray;
+                  L        : Colors.RGB_Color;
+                  Each     : Long_Long_Integer := 0;
+                  Shadows  : Long_Long_Integer := 0;
+               begin
+                  if Cameras.Sees (Camera, U, V) then
+                     Samplers.Start_Pixel_Sample (Sampler, X, Y, 0);
+                     Samplers.Skip (Sampler, 4);
+                     R := Cameras.Generate_Ray (Camera, U, V, 0.5, 0.5);
+                     L := Integrators.Dispatch.Radiance
+                       (Probe, R, Sampler, Counters);
+                     pragma Unreferenced (L);
+                     Each := Work (R);
+                     Shadows :=
+                       (if Counters.Shadow > 0 then Shadow_Work (R, Each)
+                        else Each);
+                  end if;
+                  Sum := Sum + Long_Long_Integer (Columns)
+                    * (Pixel_Cost
+                       + (Counters.Camera + Counters.Secondary)
+                         * (Ray_Cost + Each)
+                       + Counters.Shadow * (Ray_Cost + Shadows));
+               end;
+            end loop;
+            Result.Band (B) := Sum;
+         end;
+      end loop;
+      return Result;
+   end Estimate_Costs;
+
+   function Balanced_Tile_Region
+     (Tile : Tile_Number; Width : Positive; Costs : Cost_Profile)
+      return Pixel_Region
+   is
+      N      : constant Long_Long_Integer := Long_Long_Integer (Tile.Count);
+      Height : constant Positive := Costs.Height;
+      Total  : Long_Long_Integer := 0;
+      Above  : Long_Long_Integer := 0;
+      --  The cost of the rows above row R.
+      R      : Natural := 0;
+      First  : Natural := 0;
+      --  The first row of Tile.
+   begin
+      for Row in 0 .. Height - 1 loop
+         Total := Total + Row_Cost (Costs, Row);
+      end loop;
+      for K in 1 .. Tile.Count - 1 loop
+         declare
+            Goal : constant Long_Long_Integer := Long_Long_Integer (K) * Total;
+            --  What Above · N should be at the boundary above tile K.
+         begin
+            --  At least one row for tile K - 1 ...
+            Above := Above + Row_Cost (Costs, R);
+            R := R + 1;
+            --  ... then down to the row boundary nearest the goal, leaving
+            --  one row for each tile from K on.
+            while R < Height - (Tile.Count - K)
+              and then Above * N < Goal
+              and then abs ((Above + Row_Cost (Costs, R)) * N - Goal)
+                       <= abs (Above * N - Goal)
+            loop
+               Above := Above + Row_Cost (Costs, R);
+               R := R + 1;
+            end loop;
+            if K = Tile.Index then
+               First := R;
+            elsif K = Tile.Index + 1 then
+               return (0, First, Width, R);
+            end if;
+         end;
+      end loop;
+      return (0, First, Width, Height);
+   end Balanced_Tile_Region;
 
    function Img (N : Long_Long_Integer) return String is
      (Ada.Strings.Fixed.Trim (N'Image, Ada.Strings.Left));

@@ -2,6 +2,7 @@ with Ada.Strings.Unbounded;
 with Interfaces;
 with M_Dart.Colors;
 with M_Dart.Images;
+with M_Dart.Scenes;
 
 --  Partial renders and their merge (issue 12): a part is the linear pixels
 --  of a rectangle of a picture, in a small file format of M-DART's own,
@@ -16,9 +17,11 @@ with M_Dart.Images;
 --  buffer (Images.Image holds 32-bit floats), so a merge is bit-identical
 --  to the render of the whole picture.
 --
---  Tiles (mdart render --tile K/N) are contiguous bands of whole rows,
---  Tile_Region: tile K holds the rows ⌊K·H/N⌋ .. ⌊(K+1)·H/N⌋ − 1, so the
---  bands have equal numbers of rows (to one), not equal costs.
+--  Tiles (mdart render --tile K/N) are contiguous bands of whole rows of
+--  near-equal estimated cost (Balanced_Tile_Region over Estimate_Costs),
+--  computed by every task alone from the scene and the picture size, with
+--  no clock: the same bands in every task on every machine.  Tile_Region
+--  gives bands of equal numbers of rows instead (--tile-split rows).
 
 package M_Dart.Rendering.Parts is
 
@@ -51,12 +54,84 @@ package M_Dart.Rendering.Parts is
      with Pre => Tile.Index < Tile.Count and then Tile.Count <= Height;
    --  The band of rows of Tile: ⌊K·H/N⌋ .. ⌊(K+1)·H/N⌋ − 1, every column.
 
+   Max_Probes : constant := 65_536;
+   --  The most probe pixels of a cost estimate.
+
+   Max_Meshes : constant := 1_024;
+   --  The most members of the scene's root whose depth the estimate
+   --  weighs (the first with triangles).
+
+   Pixel_Cost : constant := 1;
+   Ray_Cost   : constant := 6;
+   --  The costs of a probe pixel beyond its rays (sampling, filtering,
+   --  storing a sample) and of a ray beyond its traversal of meshes
+   --  (generating it, testing the scene's other shapes, shading), in
+   --  levels of a mesh's hierarchy: measured on scenes/cluster_tiles.mdart
+   --  (a sky pixel 15 µs, a lit floor pixel 28 µs, a pixel of the knot of
+   --  10⁴ triangles 86 µs per 64 samples) and rounded.
+
+   type Cost_Array is array (Natural range <>) of Long_Long_Integer;
+
+   type Cost_Profile (Bands : Positive) is record
+      Step   : Positive := 8;
+      --  Each band is Step rows (the last one may be fewer).
+      Height : Positive := 1;
+      --  The picture's rows.
+      Band   : Cost_Array (1 .. Bands);
+      --  The estimated cost of one row of each band, in rays: Band (B + 1)
+      --  for the rows B · Step .. B · Step + Step − 1.
+   end record;
+   --  The estimated render cost of the rows of a picture.
+
+   function Estimate_Costs
+     (W : Scenes.World; Width, Height : Positive) return Cost_Profile
+     with Post => Estimate_Costs'Result.Height = Height;
+   --  A deterministic estimate of what each row of W's picture of Width ×
+   --  Height pixels costs to render: one probe pixel every Step pixels
+   --  in each direction (Step = 8, doubled until there are at most
+   --  Max_Probes), the centre of its Step × Step cell, is traced with one
+   --  sample of W's integrator (ray casting for radiosity, whose solution
+   --  is not made yet); its cost is Pixel_Cost plus, for each ray it
+   --  traced (camera, shadow, secondary), Ray_Cost plus the traversal work
+   --  of the ray: ⌈log₂ (1 + T)⌉ (the depth of its hierarchy) for each
+   --  member of W.Root with T > 0 triangles (the first Max_Meshes) whose
+   --  bounds it crosses — the camera ray's own for the camera and
+   --  secondary rays, the mean over the point, spot and directional
+   --  lights of the segments from the camera ray's hit to them for the
+   --  shadow rays.  Counts, not times: every task finds the same.  A row costs the sum over its band's probes,
+   --  each weighted by the columns of its cell.  W's acceleration
+   --  structure should be built (it is traced); W's light set is
+   --  prepared.
+
+   function Row_Cost (Costs : Cost_Profile; Row : Natural)
+     return Long_Long_Integer
+   is (Long_Long_Integer'Max (1, Costs.Band (Row / Costs.Step + 1)))
+     with Pre => Row < Costs.Height;
+   --  The estimated cost of Row (at least 1).
+
+   function Balanced_Tile_Region
+     (Tile : Tile_Number; Width : Positive; Costs : Cost_Profile)
+      return Pixel_Region
+     with Pre  => Tile.Index < Tile.Count and then Tile.Count <= Costs.Height,
+          Post => Balanced_Tile_Region'Result.X0 = 0
+                  and then Balanced_Tile_Region'Result.X1 = Width
+                  and then Balanced_Tile_Region'Result.Y0
+                           < Balanced_Tile_Region'Result.Y1;
+   --  The band of rows of Tile when the picture is cut into Tile.Count
+   --  bands of near-equal cost: boundary k (between tiles k − 1 and k) is
+   --  the row boundary nearest where the cost above reaches k/N of the
+   --  total, at least one row below boundary k − 1 and leaving a row to
+   --  each later tile; so each band's cost is within about one row's cost
+   --  of the total / N (bands of a single row cost that row).  The bands
+   --  of the N tiles cover the rows 0 .. Height − 1 once, in order.
+
    type Part_Header is record
       Version    : Ada.Strings.Unbounded.Unbounded_String;
       --  M_Dart.Version of the renderer that wrote it.
       Hash       : Hash_Value := 0;
-      --  Of the scene file's bytes and every setting that changes the
-      --  picture (mdart render computes it: docs/partial-renders.md).
+      --  Of the scene's input digest (Scenes.Input_Digest: the scene file,
+      --  its includes, meshes, pictures) and every setting that changes
+      --  the picture (mdart render computes it: docs/partial-renders.md).
       Width, Height : Positive := 1;
       --  The whole picture's size in pixels.
       Region     : Pixel_Region;

@@ -120,6 +120,12 @@ package body M_Dart.Rendering is
    end record;
    --  The same for the auxiliary outputs (a normal's x, y, z as R, G, B).
 
+   type Pass_Counts is array (Natural range <>) of Natural;
+   type Pass_Counts_Access is access Pass_Counts;
+   procedure Free is
+     new Ada.Unchecked_Deallocation (Pass_Counts, Pass_Counts_Access);
+   --  The passes each pixel has had.
+
    type Sums_Array is array (Natural range <>) of Pixel_Sums;
    type Sums_Access is access Sums_Array;
    type AOV_Sums_Array is array (Natural range <>) of AOV_Sums;
@@ -201,7 +207,11 @@ package body M_Dart.Rendering is
         W.Settings.Sampler in Samplers.Random_Sampler | Samplers.Sobol;
       --  Whether the values of a sample do not depend on the sampler's
       --  count, so that passes continue one sequence.
-      Centre  : constant Boolean := not Progressive and then Per_Pass = 1;
+      Centre  : constant Boolean :=
+        Per_Pass = 1 and then (not Progressive or else Plan.Passes = 1);
+      --  One sample per pixel in all: the pixel's centre (a progressive
+      --  render of one pass of one sample included, so that it gives the
+      --  single-pass picture).
       Camera  : constant Cameras.Camera :=
         Scenes.Make_Camera
           (W.Camera, LARGE_FLOAT (Width) / LARGE_FLOAT (Height));
@@ -217,10 +227,6 @@ package body M_Dart.Rendering is
       Max_Passes : constant Positive := Max_Samples_Per_Pixel / Per_Pass;
       Resumable : constant Boolean := Progressive and then Control.Is_Resumable;
       --  The sums are saved for a later render to continue (Control).
-      Tile_Passes : array (0 .. Tiles - 1) of Natural := [others => 0];
-      --  The passes each tile has had: all the same but when a render was
-      --  stopped (or resumed) in the middle of a pass.  Distinct tasks
-      --  write distinct tiles'.
       Picture : Images.Image := Images.Create (Width, Height);
       Sums    : Sums_Access :=
         (if Progressive then new Sums_Array (0 .. Width * Height - 1)
@@ -228,12 +234,24 @@ package body M_Dart.Rendering is
       Extra   : AOV_Sums_Access :=
         (if Progressive and then Any_AOV
          then new AOV_Sums_Array (0 .. Width * Height - 1) else null);
+      Passes_Of : Pass_Counts_Access :=
+        (if Progressive
+         then new Pass_Counts'(0 .. Width * Height - 1 => 0) else null);
+      --  The passes each pixel has had (progressive renders): all the same
+      --  but when a render was stopped (or resumed) in the middle of a
+      --  pass.  Distinct tasks write distinct pixels'.
       Start   : constant Ada.Calendar.Time := Ada.Calendar.Clock;
       Prepared : Ada.Calendar.Time := Start;
       Lit      : Ada.Calendar.Time := Start;
       --  When the light set is ready and the first pass starts.
       Rays    : Integrators.Ray_Counters;
       Passes_Done : Natural := 0;
+      Before  : Control.Time_Spent;
+      --  The time of the earlier runs of a resumed render (else 0).
+      Carried : Duration := 0.0;
+      --  The time the earlier runs spent on the pass under way.
+      Last_Pass : Duration := 0.0;
+      --  How long the last whole pass took.
       Limit_Ms : constant Natural :=
         (if Plan.Time_Limit > 0.0
          then Natural'Max
@@ -317,13 +335,19 @@ package body M_Dart.Rendering is
          Sampler  : in out Samplers.Pixel_Sampler;
          Counters : in out Integrators.Ray_Counters;
          S        : in out Pixel_Sums;
-         A        : in out AOV_Sums)
+         A        : in out AOV_Sums;
+         Whole    : out Boolean)
       is
          PU, PV, DX, DY, Weight, LU, LV, U, V, D : LARGE_FLOAT;
          L, Albedo, Normal : RGB_Color;
          R       : Ray;
       begin
+         Whole := False;
          for K in First .. First + Per_Pass - 1 loop
+            if Control.Stop_Requested then
+               --  Interrupted: S and A hold part of the pass, for nothing.
+               return;
+            end if;
             Samplers.Start_Pixel_Sample (Sampler, X, Y, K);
             Samplers.Get_Pixel_2D (Sampler, PU, PV);
             if Has_Lens then
@@ -370,10 +394,13 @@ package body M_Dart.Rendering is
                A.Depth_Plain := A.Depth_Plain + D;
             end if;
          end loop;
+         Whole := True;
       end Render_Pixel;
       --  Add the samples First .. First + Per_Pass - 1 of pixel (X, Y) to
       --  S (and A): the same sums in the same order whether they are kept
-      --  between passes or not.
+      --  between passes or not.  Whole is False when the render was
+      --  stopped before the last of them (the stop flag is read before
+      --  each sample); S and A are then to be dropped.
 
       procedure Store (X, Y : Natural; S : Pixel_Sums; A : AOV_Sums;
                        Samples : Positive) is
@@ -404,9 +431,11 @@ package body M_Dart.Rendering is
          if Progressive then
             for Y in Y0 .. Y1 loop
                for X in X0 .. X1 loop
-                  Picture.Set
-                    (X, Y, Resolve (Sums (Y * Width + X),
-                                    Tile_Passes (Tile) * Per_Pass));
+                  if Passes_Of (Y * Width + X) > 0 then
+                     Picture.Set
+                       (X, Y, Resolve (Sums (Y * Width + X),
+                                       Passes_Of (Y * Width + X) * Per_Pass));
+                  end if;
                end loop;
             end loop;
          end if;
@@ -414,23 +443,41 @@ package body M_Dart.Rendering is
       end Show_Tile;
       --  Give the canvas tile Tile as it is now (Canvas.Show_Tile).
 
-      procedure Save_State is
+      function Elapsed return Duration is
+        ((Ada.Calendar.Clock - Start) + Before.Total);
+      --  The rendering time counted against Plan.Time_Limit: since Start,
+      --  and in the earlier runs of a resumed render.
+
+      procedure Save_State (Current_Pass : Duration) is
       begin
          for I in Sums.all'Range loop
             Control.Put_Sums (I, Sums (I).Sum, Sums (I).Plain,
                               Sums (I).Weights, Sums (I).Spread);
+            Control.Put_Pixel_Passes (I, Passes_Of (I));
          end loop;
-         for T in Tile_Passes'Range loop
-            Control.Put_Tile_Passes (T, Tile_Passes (T));
-         end loop;
+         Control.Put_Spent ((Total        => Elapsed,
+                             Current_Pass => Current_Pass,
+                             Last_Pass    => Last_Pass));
          Control.Save;
       end Save_State;
-      --  Write the sums and tiles' passes to the state file (Control);
+      --  Write the sums, pixels' passes and time to the state file
+      --  (Control), Current_Pass seconds spent on the pass under way;
       --  only when no worker runs.
 
+      function Fewest_Passes return Natural is
+         Fewest : Natural := Natural'Last;
+      begin
+         for Y in Part.Y0 .. Part.Y1 - 1 loop
+            for X in Part.X0 .. Part.X1 - 1 loop
+               Fewest := Natural'Min (Fewest, Passes_Of (Y * Width + X));
+            end loop;
+         end loop;
+         return Fewest;
+      end Fewest_Passes;
+      --  The passes every pixel rendered has had (progressive renders).
+
       function Elapsed_Ms return Natural is
-        (Natural (Duration'Min (Ada.Calendar.Clock - Start, 2.0E6)
-                  * 1000.0));
+        (Natural (Duration'Min (Elapsed, 2.0E6) * 1000.0));
 
       procedure Run_Pass (Pass : Natural) is
          Queue : Tile_Queue (Tiles);
@@ -457,6 +504,7 @@ package body M_Dart.Rendering is
                else 0);
             Local    : Pixel_Sums;
             Local_A  : AOV_Sums;
+            Whole    : Boolean;
          begin
             loop
                Queue.Take (Tile);
@@ -465,39 +513,48 @@ package body M_Dart.Rendering is
                   X0 : constant Natural := (Tile mod Across) * Tile_Size;
                   Y0 : constant Natural := (Tile / Across) * Tile_Size;
                begin
+                  Rows :
                   for Y in Natural'Max (Y0, Part.Y0)
                     .. Natural'Min (Y0 + Tile_Size, Part.Y1) - 1
                   loop
                      for X in Natural'Max (X0, Part.X0)
                        .. Natural'Min (X0 + Tile_Size, Part.X1) - 1
                      loop
-                        if Tile_Passes (Tile) > Pass then
-                           --  Resumed: the tile had this pass already.
-                           null;
-                        elsif Progressive then
-                           --  Distinct tasks touch distinct pixels' sums.
-                           if Any_AOV then
-                              Render_Pixel
-                                (X, Y, First, Sampler, Counters,
-                                 Sums (Y * Width + X), Extra (Y * Width + X));
-                           else
-                              Render_Pixel
-                                (X, Y, First, Sampler, Counters,
-                                 Sums (Y * Width + X), Local_A);
-                           end if;
-                        else
+                        Whole := True;
+                        if not Progressive then
                            Local := (others => <>);
                            Local_A := (others => <>);
                            Render_Pixel
                              (X, Y, First, Sampler, Counters, Local,
-                              Local_A);
-                           Store (X, Y, Local, Local_A, Per_Pass);
+                              Local_A, Whole);
+                           if Whole then
+                              Store (X, Y, Local, Local_A, Per_Pass);
+                           end if;
+                        elsif Passes_Of (Y * Width + X) <= Pass then
+                           --  (Resumed: a pixel may have had this pass.)
+                           --  On copies, kept only when the pass is whole
+                           --  for the pixel; distinct tasks touch distinct
+                           --  pixels.
+                           Local := Sums (Y * Width + X);
+                           if Any_AOV then
+                              Local_A := Extra (Y * Width + X);
+                           end if;
+                           Render_Pixel
+                             (X, Y, First, Sampler, Counters, Local,
+                              Local_A, Whole);
+                           if Whole then
+                              Sums (Y * Width + X) := Local;
+                              if Any_AOV then
+                                 Extra (Y * Width + X) := Local_A;
+                              end if;
+                              Passes_Of (Y * Width + X) := Pass + 1;
+                           end if;
                         end if;
+                        exit Rows when not Whole;
+                        --  Stopped: no more pixels.
                      end loop;
-                  end loop;
+                  end loop Rows;
                end;
-               Tile_Passes (Tile) :=
-                 Natural'Max (Tile_Passes (Tile), Pass + 1);
                Show_Tile (Tile);
                Queue.Finished (Counters);
                Counters := (others => 0);
@@ -563,45 +620,55 @@ package body M_Dart.Rendering is
       Prepared := Ada.Calendar.Clock;
       if Resumable then
          --  Continue a stopped render from its state, if one is loaded.
-         Control.Start (Width, Height, Tile_Size, Per_Pass, Tiles);
-         for T in Tile_Passes'Range loop
-            Tile_Passes (T) := Control.Tile_Passes (T);
-         end loop;
-         Passes_Done := Natural'Min (Control.Passes_Loaded, Natural'Last);
+         Control.Start (Width, Height, Per_Pass);
          if Control.Is_Loaded then
             for I in Sums.all'Range loop
+               Passes_Of (I) := Control.Pixel_Passes (I);
                Control.Get_Sums (I, Sums (I).Sum, Sums (I).Plain,
                                  Sums (I).Weights, Sums (I).Spread);
             end loop;
-            for T in Tile_Passes'Range loop
-               if Tile_Passes (T) > 0 then
-                  Show_Tile (T);
-               end if;
+            Passes_Done := Fewest_Passes;
+            Before := Control.Spent;
+            Carried := Before.Current_Pass;
+            Last_Pass := Before.Last_Pass;
+            for T in 0 .. Tiles - 1 loop
+               Show_Tile (T);
             end loop;
          end if;
       end if;
       loop
          exit when Plan.Passes > 0 and then Passes_Done >= Plan.Passes;
          --  (A resumed render may have had all its passes.)
+         exit when Passes_Done > 0 and then Carried = 0.0
+           and then Plan.Time_Limit > 0.0
+           and then Elapsed + Last_Pass > Plan.Time_Limit;
+         --  (Or all the passes its time allows, when it was saved at the
+         --  end of one.)
          declare
             Pass_Start : constant Ada.Calendar.Time := Ada.Calendar.Clock;
             Pass_Time  : Duration;
          begin
             Run_Pass (Passes_Done);
-            Passes_Done := Passes_Done + 1;
-            Pass_Time := Ada.Calendar.Clock - Pass_Start;
+            Pass_Time := (Ada.Calendar.Clock - Pass_Start) + Carried;
+            Carried := 0.0;
+            if not Progressive or else Fewest_Passes > Passes_Done then
+               Passes_Done := Passes_Done + 1;
+               Last_Pass := Pass_Time;
+               Pass_Time := 0.0;
+               --  (Now the time spent on the next pass.)
+            end if;
+            --  Else stopped in the middle of the pass.
             if Resumable
               and then (Control.Stop_Requested or else Control.Save_Due)
             then
-               Save_State;
+               Save_State (Current_Pass => Pass_Time);
             end if;
             exit when Control.Stop_Requested
               or else not Progressive
               or else Passes_Done >= Max_Passes
               or else (Plan.Passes > 0 and then Passes_Done >= Plan.Passes)
               or else (Plan.Time_Limit > 0.0
-                       and then (Ada.Calendar.Clock - Start) + Pass_Time
-                                > Plan.Time_Limit);
+                       and then Elapsed + Last_Pass > Plan.Time_Limit);
          end;
       end loop;
       if Progressive then
@@ -614,9 +681,7 @@ package body M_Dart.Rendering is
             for Y in 0 .. Height - 1 loop
                for X in 0 .. Width - 1 loop
                   declare
-                     Passes : constant Natural :=
-                       Tile_Passes
-                         ((Y / Tile_Size) * Across + X / Tile_Size);
+                     Passes : constant Natural := Passes_Of (Y * Width + X);
                      --  Passes_Done, unless the render was stopped.
                   begin
                      if Passes > 0 then
@@ -635,6 +700,7 @@ package body M_Dart.Rendering is
       end if;
       Free (Sums);
       Free (Extra);
+      Free (Passes_Of);
       for Y in 0 .. Height - 1 loop
          for X in 0 .. Width - 1 loop
             Target.Set_Pixel (X, Y, Picture.Get (X, Y));
@@ -646,12 +712,13 @@ package body M_Dart.Rendering is
                 Rays    => Rays,
                 Threads => Count,
                 Tiles   => Tiles,
-                Samples_Per_Pixel => Passes_Done * Per_Pass,
-                Passes  => Passes_Done);
+                Samples_Per_Pixel => Natural'Max (1, Passes_Done) * Per_Pass,
+                Passes  => Natural'Max (1, Passes_Done));
    exception
       when others =>
          Free (Sums);
          Free (Extra);
+         Free (Passes_Of);
          raise;
    end Render;
 

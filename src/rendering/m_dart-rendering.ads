@@ -15,7 +15,8 @@ with M_Dart.Random;
 --  Filter_Radius; M_Dart.Filters) over its whole support, with the weight
 --  f / pdf, and the pixel is Σ w·L / Σ w over its own samples (clamped at
 --  0): each sample belongs to one pixel, so tiles need no seams.  With one
---  sample per pixel the sample is the pixel's centre (the midpoint rule).
+--  sample per pixel in all (one sample, and a single pass or a Pass_Plan of
+--  at most one pass) the sample is the pixel's centre (the midpoint rule).
 --  Film points a camera does not see (outside a fisheye's circle) are
 --  black.  The image is cut into square tiles handed out by a protected
 --  queue to a pool of Ada tasks, one per processor by default; each task
@@ -36,9 +37,10 @@ with M_Dart.Random;
 --                 prefix of 2^m samples a (0, m, 2)-net), so pass j takes
 --                 samples j·P .. j·P + P - 1 of one sequence: after k
 --                 passes the picture is bit for bit the single-pass render
---                 with Settings.Samples = k·P (except k·P = 1, which a
---                 single-pass render takes at the pixel's centre and a
---                 progressive one filters).  With sobol, P a power of two
+--                 with Settings.Samples = k·P (except when P = 1 and more
+--                 than one pass is planned: the first pass is then
+--                 filtered, where a single pass of 1 sample takes the
+--                 pixel's centre).  With sobol, P a power of two
 --                 keeps every pass boundary a complete net.
 --  the others     (regular, jittered, nrooks, multijittered, hammersley)
 --                 build their strata for a known count n (an n-cell grid,
@@ -76,7 +78,8 @@ package M_Dart.Rendering is
    type Statistics is record
       Seconds : Duration := 0.0;
       --  Wall-clock time of the render: the passes, from the first ray to
-      --  the last pixel given to the canvas.
+      --  the last pixel given to the canvas (of this run only, for a
+      --  resumed render).
       Preparation : Duration := 0.0;
       --  Wall-clock time spent before that preparing the world's light set
       --  (Scenes.Lighting.Prepare), a serial step like building the BVH:
@@ -93,7 +96,9 @@ package M_Dart.Rendering is
       Samples_Per_Pixel : Positive := 1;
       --  The samples each pixel got: Passes × Settings.Samples.
       Passes  : Positive := 1;
-      --  The passes done (1 for a single-pass render).
+      --  The passes done (1 for a single-pass render); for a stopped
+      --  render the passes every pixel has had (but at least 1), those of
+      --  the earlier runs of a resumed one included.
    end record;
 
    Default_Tile_Size : constant := 32;
@@ -102,7 +107,8 @@ package M_Dart.Rendering is
       Time_Limit : Duration := 0.0;
       --  Seconds of rendering after which no pass is started; 0: none.  A
       --  pass is started only when the last one, done again, would end
-      --  within the limit.
+      --  within the limit.  A resumed render (Rendering.Control) counts
+      --  the time its earlier runs spent: the limit is for all the runs.
       Passes     : Natural := 0;
       --  The most passes; 0: no limit on their number.
    end record;
@@ -161,10 +167,10 @@ package M_Dart.Rendering is
    --  Tile_Size pixels, reporting progress per tile and calling nothing but
    --  Set_Pixel and Report_Progress on Target (the caller finishes it),
    --  and Show_Tile, from the worker tasks, as each tile finishes.  After
-   --  Rendering.Control.Request_Stop it hands out no more tiles and
-   --  returns once the tiles under way are done, each pixel resolved with
-   --  the passes its tile had (black if none); Rendering.Control also
-   --  makes a progressive render resumable.
+   --  Rendering.Control.Request_Stop (read before every sample) each
+   --  worker drops the pixel it is in and Render returns, each pixel
+   --  resolved with the whole passes it had (black if none);
+   --  Rendering.Control also makes a progressive render resumable.
    --  Threads = 0: one per processor.  The caller accelerates W.Root
    --  first if it wants to (Groups.Accelerate); Render prepares W's light
    --  set itself (Scenes.Lighting.Prepare) before the first ray, and for

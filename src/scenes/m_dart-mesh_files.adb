@@ -7,6 +7,7 @@ with Ada.Unchecked_Conversion;
 with Ada.Unchecked_Deallocation;
 with GNATCOLL.Mmap;
 with Interfaces;
+with M_Dart.Limits;
 
 package body M_Dart.Mesh_Files is
 
@@ -627,8 +628,10 @@ package body M_Dart.Mesh_Files is
    procedure Load_OBJ
      (Path      : String;
       Data      : in out Mesh_Data;
-      Materials : in out Material_Vectors.Vector);
-   --  Read the OBJ file Path into the empty Data and Materials.
+      Materials : in out Material_Vectors.Vector;
+      Libraries : in out Name_Vectors.Vector);
+   --  Read the OBJ file Path into the empty Data and Materials; append
+   --  the names of the MTL files read to Libraries.
 
    procedure Per_Vertex
      (Into    : in out Float_Vectors.Vector;
@@ -658,7 +661,8 @@ package body M_Dart.Mesh_Files is
    procedure Load_OBJ
      (Path      : String;
       Data      : in out Mesh_Data;
-      Materials : in out Material_Vectors.Vector)
+      Materials : in out Material_Vectors.Vector;
+      Libraries : in out Name_Vectors.Vector)
    is
       Folder : constant String := Folder_Of (Path);
 
@@ -891,6 +895,8 @@ package body M_Dart.Mesh_Files is
                      Fail ("material library '" & Library & "' not found");
                   end if;
                   Load_MTL (Library, Materials);
+                  Libraries.Append
+                    (Ada.Strings.Unbounded.To_Unbounded_String (Library));
                end;
             end loop;
          end Material_Libraries;
@@ -901,8 +907,25 @@ package body M_Dart.Mesh_Files is
             begin
                if Key = "v" then
                   Read_Coordinates (Positions, 3, 3);
+                  if Limits.Exceeds (Limits.Mesh_Elements,
+                                     Long_Long_Integer (Positions.Length / 3))
+                  then
+                     Fail ("more than"
+                           & Limits.Value (Limits.Mesh_Elements)'Image
+                           & " vertices; "
+                           & Limits.Hint (Limits.Mesh_Elements));
+                  end if;
                elsif Key = "f" then
                   Read_Face;
+                  if Limits.Exceeds
+                       (Limits.Mesh_Elements,
+                        Long_Long_Integer (Data.Triangles.Length / 3))
+                  then
+                     Fail ("more than"
+                           & Limits.Value (Limits.Mesh_Elements)'Image
+                           & " faces (triangles); "
+                           & Limits.Hint (Limits.Mesh_Elements));
+                  end if;
                elsif Key = "vn" then
                   Read_Coordinates (Normals, 3, 3);
                elsif Key = "vt" then
@@ -1108,8 +1131,11 @@ package body M_Dart.Mesh_Files is
                   end if;
                   Scan_Integer (Text, F, L, Count, OK);
                   if not OK or else Count < 0
-                    or else Count > Long_Long_Integer (Integer'Last / 4)
+                    or else Count > Long_Long_Integer (Natural'Last)
                   then
+                     --  Smaller counts are checked against the file's
+                     --  size, Limits.Mesh_Elements and the memory once
+                     --  the header is read.
                      Fail_Header ("bad element count '" & Text (F .. L)
                                   & "'");
                   end if;
@@ -1619,6 +1645,72 @@ package body M_Dart.Mesh_Files is
             end;
          end loop;
 
+         --  The counts against the limit, the file's size and memory,
+         --  before anything is allocated.
+         declare
+            Left   : constant Long_Long_Integer :=
+              Long_Long_Integer (Text'Last) - Long_Long_Integer (Pos) + 1;
+            --  The bytes after the header.
+            Needed : Long_Long_Integer := 0;
+            Memory : Long_Long_Integer := 0;
+            Record_Size : Long_Long_Integer;
+         begin
+            for I in 1 .. Element_Count loop
+               declare
+                  E : Element renames Elements (I);
+                  Count : constant Long_Long_Integer :=
+                    Long_Long_Integer (E.Count);
+               begin
+                  --  The smallest record: in ascii, one character and a
+                  --  separator per property; in binary, every scalar and
+                  --  every list's count (the list may be empty).
+                  Record_Size := 0;
+                  for J in 1 .. E.Last loop
+                     Record_Size := Record_Size
+                       + (if Format = ASCII then 2
+                          elsif E.Properties (J).Is_List
+                          then Long_Long_Integer
+                                 (Kind_Size (E.Properties (J).Count_Kind))
+                          else Long_Long_Integer
+                                 (Kind_Size (E.Properties (J).Kind)));
+                  end loop;
+                  Needed := Needed + Count * Record_Size;
+                  if Needed - (if Format = ASCII then 1 else 0) > Left then
+                     Fail_At_Line
+                       (Path, E.Line, "element '" & Element_Name (E)
+                        & "' declares" & E.Count'Image & " items, which"
+                        & " need at least" & Needed'Image & " bytes (with"
+                        & " the elements before it), but the file has"
+                        & Left'Image & " bytes after its header");
+                  end if;
+                  if E.Kind /= Other_Element
+                    and then Limits.Exceeds (Limits.Mesh_Elements, Count)
+                  then
+                     Fail_At_Line
+                       (Path, E.Line, "element '" & Element_Name (E)
+                        & "' declares" & E.Count'Image & " items, more than"
+                        & " the limit of"
+                        & Limits.Value (Limits.Mesh_Elements)'Image & "; "
+                        & Limits.Hint (Limits.Mesh_Elements));
+                  end if;
+                  --  Positions, normals, UVs as 64-bit floats, a triangle
+                  --  (at least one per face) as three 32-bit indices.
+                  Memory := Memory + Count
+                    * (case E.Kind is
+                          when Vertex_Element => 64,
+                          when Face_Element | Strip_Element => 12,
+                          when Other_Element => 0);
+               end;
+            end loop;
+            if Limits.Exceeds (Limits.Memory_Bytes, Memory) then
+               Fail_At_Line
+                 (Path, Elements (1).Line, "the mesh needs about"
+                  & Memory'Image & " bytes of memory, more than the limit"
+                  & " of" & Limits.Value (Limits.Memory_Bytes)'Image & "; "
+                  & Limits.Hint (Limits.Memory_Bytes));
+            end if;
+         end;
+
          --  The data.
          Cursor := (Next => Pos, Last => Pos - 1);
          for I in 1 .. Element_Count loop
@@ -1662,6 +1754,7 @@ package body M_Dart.Mesh_Files is
       use type Ada.Real_Time.Time;
       Start     : constant Ada.Real_Time.Time := Ada.Real_Time.Clock;
       Extension : constant String := Extension_Of (Path);
+      Libraries : Name_Vectors.Vector;
 
       function Elapsed return Duration is
         (Ada.Real_Time.To_Duration (Ada.Real_Time.Clock - Start));
@@ -1673,7 +1766,7 @@ package body M_Dart.Mesh_Files is
       Data.Slots.Clear;
       Materials.Clear;
       if Extension = "obj" then
-         Load_OBJ (Path, Data, Materials);
+         Load_OBJ (Path, Data, Materials, Libraries);
       elsif Extension = "ply" then
          Load_PLY (Path, Data);
       else
@@ -1685,7 +1778,8 @@ package body M_Dart.Mesh_Files is
       end if;
       Stats := (Vertices  => Vertex_Count (Data),
                 Triangles => Triangle_Count (Data),
-                Seconds   => Elapsed);
+                Seconds   => Elapsed,
+                Libraries => Libraries);
       Load_Time.Add (Stats.Seconds);
    exception
       when others =>

@@ -24,6 +24,15 @@ with M_Dart.Objects.Meshes;
 --  vertex_index lists of any integer type, polygons fanned; tristrips
 --  (-1 restarts a strip).
 --
+--  Before anything is allocated, a PLY header's counts are checked: each
+--  element's count times its smallest record (binary: its scalars and its
+--  lists' counts; ascii: two bytes a property) must fit in the bytes after
+--  the header; vertex, face and tristrips counts are at most
+--  Limits.Mesh_Elements (M_DART_MAX_MESH_ELEMENTS), and the mesh's memory
+--  estimate (64 bytes a vertex, 12 a face) at most Limits.Memory_Bytes.
+--  An OBJ file's vertices and triangles are checked against
+--  Limits.Mesh_Elements as they are read.
+--
 --  Files are memory-mapped (GNATCOLL.Mmap) and parsed without allocation
 --  per line.  Every mistake raises Mesh_Error with "FILE:LINE: what" (text
 --  formats, and the header of binary PLY) or "FILE: byte N: what" (binary
@@ -34,6 +43,9 @@ with M_Dart.Objects.Meshes;
 --     m.obj:15: face with 2 vertices (3 or more needed)
 --     m.obj:3: material library 'lib/m.mtl' not found
 --     m.ply:4: bad header: unknown property type 'flot'
+--     m.ply:3: element 'vertex' declares 1000000000 items, which need at
+--       least 6000000000 bytes (with the elements before it), but the file
+--       has 18 bytes after its header
 --     m.ply: byte 208: truncated data in element 'face' (item 3 of 12)
 --     m.ply: empty mesh (no triangles)
 --     m.stl: unknown mesh format (expected .obj or .ply)
@@ -73,11 +85,17 @@ package M_Dart.Mesh_Files is
      new Ada.Containers.Vectors (Positive, Mesh_Material);
    --  The materials of a mesh's libraries, by slot.
 
+   package Name_Vectors is new Ada.Containers.Vectors
+     (Positive, Ada.Strings.Unbounded.Unbounded_String,
+      Ada.Strings.Unbounded."=");
+
    type Load_Statistics is record
       Vertices, Triangles : Natural := 0;
       --  Of the Mesh_Data made.
       Seconds             : Duration := 0.0;
       --  The wall-clock time of reading and parsing.
+      Libraries           : Name_Vectors.Vector;
+      --  The MTL files an OBJ file named, as opened, in the order read.
    end record;
    --  What a load did, for the scene summary.
 

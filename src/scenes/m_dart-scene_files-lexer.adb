@@ -3,6 +3,7 @@ with Ada.Directories;
 with Ada.Exceptions;
 with Ada.Streams.Stream_IO;
 with Ada.Strings.Fixed;
+with M_Dart.Limits;
 
 package body M_Dart.Scene_Files.Lexer is
 
@@ -153,6 +154,15 @@ package body M_Dart.Scene_Files.Lexer is
          if Written = "" then
             Fail (Stream, Name_Token, "include needs a file name");
          end if;
+         if Limits.Exceeds (Limits.Include_Count,
+                            Long_Long_Integer (Stream.Files.Length))
+         then
+            --  Files holds the scene and every include so far.
+            Fail (Stream, Name_Token, "too many includes (more than"
+                  & Limits.Value (Limits.Include_Count)'Image & " in the"
+                  & " scene, all files together; "
+                  & Limits.Hint (Limits.Include_Count) & ")");
+         end if;
          Read_File (Path, Content, Problem);
          if Problem /= Null_Unbounded_String then
             Fail (Stream, Name_Token, "include file '" & Path & "' "
@@ -184,9 +194,13 @@ package body M_Dart.Scene_Files.Lexer is
                end;
             end if;
          end loop;
-         if Natural (Chain.Length) >= Max_Include_Depth then
+         if Limits.Exceeds (Limits.Include_Depth,
+                            Long_Long_Integer (Chain.Length) + 1)
+         then
+            --  Chain holds the scene and the includes being read.
             Fail (Stream, Name_Token, "includes are nested too deeply (more"
-                  & " than" & Integer'Image (Max_Include_Depth) & " levels)");
+                  & " than" & Limits.Value (Limits.Include_Depth)'Image
+                  & " levels; " & Limits.Hint (Limits.Include_Depth) & ")");
          end if;
          Stream.Files.Append
            (Source_File'(Name => To_Unbounded_String (Path),

@@ -62,8 +62,8 @@ private package M_Dart.Scene_Files.Lexer is
    --  A scene (with its includes) of more tokens is refused: it guards
    --  against includes that multiply without a cycle.
 
-   Max_Include_Depth : constant := 64;
-   --  The deepest nesting of includes.
+   --  The deepest nesting of includes and the most includes of a scene
+   --  are M_Dart.Limits.Include_Depth and .Include_Count.
 
    procedure Tokenize
      (Stream    : out Token_Stream;

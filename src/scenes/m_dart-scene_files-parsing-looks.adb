@@ -110,6 +110,7 @@ package body M_Dart.Scene_Files.Parsing.Looks is
             return P.World.Texture_Pictures.Element (I);
          end if;
       end loop;
+      Scenes.Add_Input (P.World, Path, Scenes.Picture_File);
       declare
          Img : constant Images.Image := Images.Files.Read (Path);
       begin
@@ -605,6 +606,7 @@ package body M_Dart.Scene_Files.Parsing.Looks is
                         & "' (use .hdr, .pfm, .png or .ppm)");
                end if;
                Env.Image := To_Unbounded_String (Path);
+               Scenes.Add_Input (P.World, Path, Scenes.Picture_File);
                begin
                   Env.Picture := Images.Files.Read (Path);
                exception

@@ -1,4 +1,5 @@
 with Ada.Strings.Unbounded;
+with GNAT.OS_Lib;
 with M_Dart.Cameras;
 with M_Dart.Images.Files;
 with M_Dart.Random;
@@ -132,7 +133,33 @@ package body M_Dart.Scene_Files.Parsing.Setup is
                if not Images.Files.Is_Supported_Output (Path) then
                   Fail (P, Value_At, "unknown output format of '" & Path
                         & "' (use .png, .ppm, .pfm, .hdr or .exr)");
+               elsif GNAT.OS_Lib.Is_Directory (Path) then
+                  Fail (P, Value_At, "output '" & Path & "' is a folder:"
+                        & " give a file name (e.g. '" & Path
+                        & "/render.png')");
                end if;
+               for I in 1 .. Natural (P.Stream.Files.Length) loop
+                  --  The scene file and its includes, by any name.
+                  declare
+                     Source : constant String :=
+                       Ada.Strings.Unbounded.To_String
+                         (P.Stream.Files.Element (I).Name);
+                  begin
+                     if GNAT.OS_Lib.Is_Regular_File (Path)
+                       and then GNAT.OS_Lib.Is_Regular_File (Source)
+                       and then GNAT.OS_Lib.Normalize_Pathname
+                                  (Path, Resolve_Links => True)
+                                = GNAT.OS_Lib.Normalize_Pathname
+                                    (Source, Resolve_Links => True)
+                     then
+                        Fail (P, Value_At, "output '" & Path & "' is the"
+                              & (if I = 1 then " scene file itself"
+                                 else " included file " & Source)
+                              & ": it would be overwritten (give a picture"
+                              & " name, e.g. 'render.png')");
+                     end if;
+                  end;
+               end loop;
                S.Output := Ada.Strings.Unbounded.To_Unbounded_String (Path);
             end;
          elsif Name = "seed" then

@@ -129,10 +129,15 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             Start : constant Positive := P.Pos;
             M     : Matrices.Matrix4 := Matrices.Zero;
             Count : Natural := 0;
+            Bare  : Boolean := False;
+            --  Some number follows the one before it without a comma.
 
             procedure Element (P : in out Parser; Number_Of : Positive) is
+               After : constant Token_Kind :=
+                 P.Stream.Tokens.Element (P.Pos - 1).Kind;
                X : constant LARGE_FLOAT := Number (P, "matrix");
             begin
+               Bare := Bare or else After not in Comma | Left_Bracket;
                if Number_Of <= 16 then
                   M ((Number_Of - 1) / 4 + 1, (Number_Of - 1) mod 4 + 1) :=
                     X;
@@ -145,7 +150,11 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
             Elements (P, "matrix");
             if Count /= 16 then
                Fail (P, Start, "'matrix' needs 16 numbers (4 rows of 4), "
-                     & "not" & Integer'Image (Count));
+                     & "not" & Integer'Image (Count)
+                     & (if Count < 16 and then Bare
+                        then " (without commas, '0 -1' is one number, 0 - 1:"
+                             & " separate the numbers with commas)"
+                        else ""));
             end if;
             Then_Do (From_Matrix (M));
          exception
@@ -710,6 +719,12 @@ package body M_Dart.Scene_Files.Parsing.Shapes is
                Fail (P, File_At, "mesh file '" & Name & "' not found");
             end if;
             Mesh_Files.Load (Name, Data, Materials, Stats);
+            Scenes.Add_Input (P.World, Name, Scenes.Mesh_File);
+            for L of Stats.Libraries loop
+               Scenes.Add_Input
+                 (P.World, Ada.Strings.Unbounded.To_String (L),
+                  Scenes.Material_Library);
+            end loop;
             if not Seen.Contains ("material") and then not Materials.Is_Empty
             then
                declare

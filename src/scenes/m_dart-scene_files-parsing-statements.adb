@@ -1,3 +1,4 @@
+with M_Dart.Limits;
 with M_Dart.Scene_Files.Parsing.Looks;
 with M_Dart.Scene_Files.Parsing.Setup;
 with M_Dart.Scene_Files.Parsing.Shapes;
@@ -83,11 +84,15 @@ package body M_Dart.Scene_Files.Parsing.Statements is
                   or else (Step < 0.0 and then First < Last)
                 then 0.0
                 else LARGE_FLOAT'Floor ((Last - First) / Step) + 1.0);
-      if LARGE_FLOAT (P.Passes) + Count > LARGE_FLOAT (Max_Passes) then
+      if LARGE_FLOAT (P.Passes) + Count
+        > LARGE_FLOAT'Min (LARGE_FLOAT (Limits.Value (Limits.Loop_Passes)),
+                           LARGE_FLOAT (Natural'Last))
+      then
          Fail (P, For_At, "this loop would make " & Image (Count)
                & " passes, more than a scene may make (" & Image
-                 (LARGE_FLOAT (Max_Passes)) & " passes of all loops "
-               & "together)");
+                 (LARGE_FLOAT (Limits.Value (Limits.Loop_Passes)))
+               & " passes of all loops together; "
+               & Limits.Hint (Limits.Loop_Passes) & ")");
       end if;
       P.Passes := P.Passes + Natural (Count);
       for K in 0 .. Natural (Count) - 1 loop

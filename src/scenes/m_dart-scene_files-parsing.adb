@@ -4,6 +4,7 @@ with Ada.Numerics.Generic_Elementary_Functions;
 with Ada.Strings.Fixed;
 with Ada.Strings.Unbounded;
 with Ada.Text_IO;
+with M_Dart.Limits;
 
 package body M_Dart.Scene_Files.Parsing is
 
@@ -463,8 +464,12 @@ package body M_Dart.Scene_Files.Parsing is
             when Right_Bracket =>
                null;
             when others =>
-               Fail_Here (P, "expected ',' or ']' in the list of '" & Name
-                          & "', got " & Describe (P, P.Pos));
+               if not Starts_Value (P) then
+                  Fail_Here (P, "expected ',' or ']' in the list of '" & Name
+                             & "', got " & Describe (P, P.Pos));
+               end if;
+               --  Items separated by white space only, as in
+               --  `matrix [1 0 0 0  0 1 0 0 ...]`.
          end case;
       end loop;
       Advance (P);
@@ -494,9 +499,11 @@ package body M_Dart.Scene_Files.Parsing is
    procedure Enter (P : in out Parser) is
    begin
       P.Depth := P.Depth + 1;
-      if P.Depth > Max_Depth then
+      if Limits.Exceeds (Limits.Nesting_Depth, Long_Long_Integer (P.Depth))
+      then
          Fail_Here (P, "nested too deeply (more than"
-                    & Integer'Image (Max_Depth) & " levels)");
+                    & Limits.Value (Limits.Nesting_Depth)'Image & " levels; "
+                    & Limits.Hint (Limits.Nesting_Depth) & ")");
       end if;
    end Enter;
 

@@ -97,11 +97,9 @@ private package M_Dart.Scene_Files.Parsing is
    -- Parser --
    ------------
 
-   Max_Passes : constant := 1_000_000;
-   --  The most passes of `for` bodies, all loops together, in one scene.
-
-   Max_Depth : constant := 200;
-   --  The deepest nesting of expressions and objects.
+   --  The most passes of `for` bodies, all loops together, in one scene,
+   --  and the deepest nesting of expressions, objects, loops and textures
+   --  are M_Dart.Limits.Loop_Passes and .Nesting_Depth.
 
    type Parser is limited record
       Stream      : Token_Stream;
@@ -365,7 +363,7 @@ private package M_Dart.Scene_Files.Parsing is
 
    procedure Enter (P : in out Parser);
    --  One level deeper (an expression, object, loop or texture); fail
-   --  beyond Max_Depth.
+   --  beyond Limits.Nesting_Depth.
    function Enter_Level (P : in out Parser) return Boolean;
    --  Enter, as a function for declarations (returns True).
    procedure Leave (P : in out Parser);

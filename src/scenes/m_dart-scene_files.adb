@@ -16,6 +16,18 @@ package body M_Dart.Scene_Files is
       P.Time := Time;
       begin
          Lexer.Tokenize (P.Stream, Text, Name, Folder, Full_Name);
+         --  The files read so far: the scene (when it is a file) and its
+         --  includes; the parser adds meshes and pictures.
+         for I in 1 .. Natural (P.Stream.Files.Length) loop
+            if I > 1 or else Full_Name /= "" then
+               Scenes.Add_Input
+                 (P.World,
+                  Ada.Strings.Unbounded.To_String
+                    (P.Stream.Files.Element (I).Name),
+                  (if I = 1 then Scenes.Scene_File
+                   else Scenes.Included_File));
+            end if;
+         end loop;
          Parsing.Statements.Scene (P);
       exception
          when Scene_Error =>

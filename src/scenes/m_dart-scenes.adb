@@ -1,4 +1,6 @@
 with Ada.Numerics.Generic_Elementary_Functions;
+with Ada.Streams.Stream_IO;
+with GNAT.SHA256;
 with M_Dart.Frames;
 with M_Dart.Transformations;
 
@@ -47,10 +49,97 @@ package body M_Dart.Scenes is
       end case;
    end Make_Camera;
 
+   procedure Add_Input
+     (W : in out World; Name : String; Kind : Input_Kind)
+   is
+      use type Ada.Strings.Unbounded.Unbounded_String;
+   begin
+      for I in 1 .. Natural (W.Inputs.Length) loop
+         if W.Inputs.Element (I).Name = Name then
+            return;
+         end if;
+      end loop;
+      W.Inputs.Append
+        (Input_File'(Name => Ada.Strings.Unbounded.To_Unbounded_String (Name),
+                     Kind => Kind));
+   end Add_Input;
+
+   function Input_Digest
+     (W : World; Data_Only : Boolean := False) return Digest_Text
+   is
+      use Ada.Strings.Unbounded;
+      use Ada.Streams;
+      Context : GNAT.SHA256.Context := GNAT.SHA256.Initial_Context;
+      Base    : Unbounded_String;
+      --  The scene file's folder and a slash ("" when none is known).
+
+      function Relative (Name : String) return String is
+        (if Length (Base) > 0 and then Name'Length > Length (Base)
+           and then Name (Name'First .. Name'First + Length (Base) - 1)
+                    = To_String (Base)
+         then Name (Name'First + Length (Base) .. Name'Last)
+         else Name);
+
+      procedure Add_Bytes (Name : String) is
+         use Ada.Streams.Stream_IO;
+         F     : File_Type;
+         Chunk : Stream_Element_Array (1 .. 65_536);
+         Last  : Stream_Element_Offset;
+      begin
+         Open (F, In_File, Name);
+         GNAT.SHA256.Update
+           (Context, " size="
+            & Ada.Streams.Stream_IO.Count'Image (Size (F)) & ASCII.LF);
+         loop
+            Read (F, Chunk, Last);
+            exit when Last < Chunk'First;
+            GNAT.SHA256.Update (Context, Chunk (Chunk'First .. Last));
+         end loop;
+         Close (F);
+      exception
+         when others =>
+            if Is_Open (F) then
+               Close (F);
+            end if;
+            GNAT.SHA256.Update (Context, " unreadable" & ASCII.LF);
+      end Add_Bytes;
+   begin
+      if not W.Inputs.Is_Empty and then W.Inputs.First_Element.Kind = Scene_File
+      then
+         declare
+            Scene : constant String := To_String (W.Inputs.First_Element.Name);
+         begin
+            for I in reverse Scene'Range loop
+               if Scene (I) = '/' then
+                  Base := To_Unbounded_String (Scene (Scene'First .. I));
+                  exit;
+               end if;
+            end loop;
+         end;
+      end if;
+      for I in 1 .. Natural (W.Inputs.Length) loop
+         declare
+            F : constant Input_File := W.Inputs.Element (I);
+         begin
+            if not Data_Only or else F.Kind not in Scene_File | Included_File
+            then
+               GNAT.SHA256.Update
+                 (Context, Input_Kind'Image (F.Kind) & " "
+                  & Relative (To_String (F.Name)));
+               Add_Bytes (To_String (F.Name));
+            end if;
+         end;
+      end loop;
+      return GNAT.SHA256.Digest (Context);
+   end Input_Digest;
+
    function Add_Material
      (W : in out World; M : Materials.Material) return Material_Id is
    begin
       W.Materials.Append (M);
+      W.Bumpy := W.Bumpy
+        or else M.Normal_Map /= M_Dart.Textures.No_Texture
+        or else M.Bump /= M_Dart.Textures.No_Texture;
       return Material_Id (W.Materials.Length);
    end Add_Material;
 
@@ -188,7 +277,17 @@ package body M_Dart.Scenes is
       return M;
    end Material_At;
 
+   procedure Apply_Maps (W : World; Hit : in out Hit_Record);
+   --  Apply_Bump for a world with bump or normal maps.
+
    procedure Apply_Bump (W : World; Hit : in out Hit_Record) is
+   begin
+      if W.Bumpy then
+         Apply_Maps (W, Hit);
+      end if;
+   end Apply_Bump;
+
+   procedure Apply_Maps (W : World; Hit : in out Hit_Record) is
       M : constant Materials.Material := Material_Of (W, Hit.Material);
    begin
       if M.Normal_Map /= M_Dart.Textures.No_Texture then
@@ -259,7 +358,7 @@ package body M_Dart.Scenes is
             Hit.Normal := To_Normal (Bumped);
          end if;
       end;
-   end Apply_Bump;
+   end Apply_Maps;
 
    function Ambient_Light (W : World) return RGB_Color is
       Sum : RGB_Color := Black;

@@ -34,6 +34,23 @@ package M_Dart.Scenes is
    package Picture_Vectors is new Ada.Containers.Vectors
      (Positive, M_Dart.Textures.Picture, M_Dart.Textures."=");
 
+   type Input_Kind is
+     (Scene_File, Included_File, Mesh_File, Material_Library, Picture_File);
+   --  What a file the scene loader read is: the scene file itself, a file
+   --  it includes (directly or not), an OBJ or PLY mesh, an MTL library of
+   --  an OBJ mesh, a picture (image texture, normal or bump map,
+   --  environment image).
+
+   type Input_File is record
+      Name : Ada.Strings.Unbounded.Unbounded_String;
+      --  The path the loader opened (relative to the current folder or
+      --  absolute).
+      Kind : Input_Kind := Scene_File;
+   end record;
+
+   package Input_File_Vectors is
+     new Ada.Containers.Vectors (Positive, Input_File);
+
    type Integrator_Kind is
      (Ray_Cast, Whitted, Area_Light, Path, Ambient_Occlusion, Radiosity);
    --  The scene language's raycast, whitted, arealight, path, ao, radiosity.
@@ -166,7 +183,10 @@ package M_Dart.Scenes is
       --  Every rendered object.
       Materials : Material_Vectors.Vector;
       --  Indexed by Rays.Material_Id; No_Material means
-      --  Materials.Default_Material.
+      --  Materials.Default_Material.  Add with Add_Material only.
+      Bumpy     : Boolean := False;
+      --  Some material has a bump or normal map (kept by Add_Material):
+      --  else Apply_Bump has nothing to look up.
       Lights    : Light_Vectors.Vector;
       Textures  : M_Dart.Textures.Table;
       --  Indexed by Textures.Texture_Id (the materials' textures).
@@ -180,6 +200,11 @@ package M_Dart.Scenes is
       Warnings    : String_Vectors.Vector;
       --  Complete "file:line:column: warning: ..." lines about features
       --  read but not yet rendered as written.
+      Inputs      : Input_File_Vectors.Vector;
+      --  Every file the scene loader read, once each, in the order first
+      --  read: the scene, its includes, then the meshes, their MTL
+      --  libraries and the pictures as the statements name them
+      --  (Input_Digest).
       Light_Set   : M_Dart.Lights.Sampling.Light_Set_Access :=
         new M_Dart.Lights.Sampling.Light_Set;
       --  The lights as integrators sample them (area lights and the
@@ -192,6 +217,26 @@ package M_Dart.Scenes is
       --  (Rendering.Render solves it first for `integrator radiosity`);
       --  shared by copies, as Light_Set.
    end record;
+
+   procedure Add_Input
+     (W : in out World; Name : String; Kind : Input_Kind);
+   --  Record that the loader read the file Name (nothing when Name is
+   --  recorded already).
+
+   subtype Digest_Text is String (1 .. 64);
+   --  A SHA-256 digest in lowercase hexadecimal.
+
+   function Input_Digest
+     (W : World; Data_Only : Boolean := False) return Digest_Text;
+   --  The SHA-256 of every file of W.Inputs, in order: for each its kind,
+   --  its name (relative to the scene file's folder when it is inside
+   --  it, so that the same files seen from another current folder give
+   --  the same digest), its size and its bytes as they are on disk now (a
+   --  file that can no longer be read counts as a marker "unreadable").
+   --  Data_Only: only the meshes, libraries and pictures, not the scene
+   --  language's files.  What a partial render, a state file and a
+   --  radiosity solution record, so that one made before any input file
+   --  changed is refused.
 
    function Add_Material
      (W : in out World; M : Materials.Material) return Material_Id;

@@ -6,13 +6,22 @@ truncations, duplicated, deleted and spliced chunks, huge numbers, NaN and
 infinite literals, deep nesting) with a fixed random seed, and each
 mutant is run through the real `mdart check` (which parses the scene and
 loads its meshes and pictures): a mutated mesh or picture is checked
-through the use_*.mdart scene that loads it.  Every run must
+through the use_*.mdart scene that loads it.  The files of the renders
+go through the commands that read them: a partial render through
+`mdart merge` (with the other tile), a render state through
+`mdart render --resume` and a radiosity solution through
+`mdart render --load-radiosity`, on tiny scenes; their base files (the
+state and the solution carry hashes of the scene that only the renderer
+computes) are made by the tool when the run starts (make_bases).  Every
+run must
 
   - exit with status 0 or 1 within the time limit (10 s),
   - print no exception name, "raised" or stack trace,
   - on status 1, print at least one line "...: error: ..." and only lines
     that are errors, warnings or their continuation ("  ..."),
-  - leave no file behind in its folder (check writes nothing).
+  - leave no file behind in its folder (check writes nothing; merge and
+    render write their picture only when they exit with 0, and remove
+    nothing else than the state file they completed).
 
 usage: mutate.py MDART [--count N] [--seed S] [--jobs J] [--keep DIR]
 The figures (inputs tried, rejected cleanly, accepted, crashes, hangs) are
@@ -155,6 +164,101 @@ def scene_for(name, names):
     return use if use in names else None
 
 
+LIVE_SCENE = b"""// The render of the state base (mutate.py)
+settings { resolution 4 3 samples 4000 integrator path max_depth 2 }
+camera perspective { position (0, 0, 4) look_at (0, 0, 0) }
+sphere { radius 1 material matte { color (0.7, 0.5, 0.3) } }
+light point { position (2, 3, 4) }
+"""
+LIVE_PASSES = "2000"
+STATE = "live.pfm.mdstate"
+SOLUTION = "live.mdrad"
+AFL_ONLY = ("state.mdstate", "radiosity.mdrad")
+#  Seeds of the AFL harnesses only: their key and hash are not the tool's
+#  (make_bases makes the ones the tool reads).
+
+
+def command_for(name, names):
+    """(arguments of mdart, files it may write on success, file it may
+    remove on success) to run the input name, or None."""
+    if name.endswith(".mdpart"):
+        parts = ([name] if name == "part_region.mdpart"
+                 else ["part_top.mdpart", "part_bottom.mdpart"])
+        return ["merge"] + parts + ["-o", "merged.pfm"], {"merged.pfm"}, \
+            set()
+    if name == STATE:
+        return ["render", "live.mdart", "-o", "live.pfm", "--passes",
+                LIVE_PASSES, "--resume", "-q", "--threads", "1"], \
+            {"live.pfm"}, {STATE}
+    if name == SOLUTION:
+        return ["render", "radiosity.mdart", "--load-radiosity", SOLUTION,
+                "-o", "rad.pfm", "-q", "--threads", "1"], {"rad.pfm"}, set()
+    if name in AFL_ONLY:
+        return None
+    scene = scene_for(name, names)
+    return (["check", scene], set(), set()) if scene else None
+
+
+def make_bases(mdart):
+    """The state file and the radiosity solution the tool accepts, made by
+    the tool itself, with deterministic contents: {name: bytes}."""
+    import signal
+    import struct
+    bases = {"live.mdart": LIVE_SCENE}
+    with tempfile.TemporaryDirectory(prefix="mdart-mut-base-") as tmp:
+        with open(os.path.join(tmp, "live.mdart"), "wb") as f:
+            f.write(LIVE_SCENE)
+        # An interrupted render leaves its state; its key is all we keep.
+        p = subprocess.Popen([mdart, "render", "live.mdart", "-o", "live.pfm",
+                              "--passes", LIVE_PASSES, "--checkpoint", "0.01",
+                              "-q", "--threads", "1"], cwd=tmp,
+                             stdin=subprocess.DEVNULL,
+                             stdout=subprocess.DEVNULL,
+                             stderr=subprocess.DEVNULL)
+        state = os.path.join(tmp, STATE)
+        limit = time.time() + 60
+        while not os.path.exists(state) and time.time() < limit \
+                and p.poll() is None:
+            time.sleep(0.02)
+        p.send_signal(signal.SIGINT)
+        p.wait()
+        if not os.path.exists(state):
+            sys.exit("mutate: no state file from the interrupted render of"
+                     " live.mdart (exit status %d): cannot make the base of"
+                     " the state mutations" % p.returncode)
+        with open(state, "rb") as f:
+            data = f.read()
+        head = 14 + 64 + 1                    # magic line, key line
+        w, h, per_pass = struct.unpack("<3I", data[head:head + 12])
+        passes = int(LIVE_PASSES) - 2         # two passes left to render
+        body = struct.pack("<3I", w, h, per_pass)
+        body += struct.pack("<3d", 0.5, 0.0, 0.001)
+        body += struct.pack("<%dI" % (w * h), *[passes] * (w * h))
+        weight = float(passes * per_pass)
+        for i in range(w * h):
+            c = 0.1 + 0.05 * (i % 7)
+            body += struct.pack("<8d", c * weight, c * weight, c * weight,
+                                c * weight, c * weight, c * weight, weight,
+                                0.01 * weight)
+        bases[STATE] = data[:head] + body
+        subprocess.run([mdart, "render", os.path.join(SEEDS,
+                                                      "radiosity.mdart"),
+                        "-q", "-o", os.path.join(tmp, "r.pfm"),
+                        "--save-radiosity", os.path.join(tmp, SOLUTION)],
+                       check=True, stdin=subprocess.DEVNULL,
+                       capture_output=True)
+        with open(os.path.join(tmp, SOLUTION), "rb") as f:
+            data = f.read()
+        # the solve's time (after the magic line, the hash, the patch
+        # count and 6 values) set to 0: the same base every run
+        at = 19 + 8 + 8 + 6 * 8
+        bases[SOLUTION] = data[:at] + struct.pack("<d", 0.0) + data[at + 8:]
+    return bases
+
+
+BASES = {}
+
+
 LOCAL = threading.local()
 
 
@@ -166,6 +270,9 @@ def work_folder():
         for f in seed_files():
             shutil.copyfile(os.path.join(SEEDS, f),
                             os.path.join(LOCAL.work, f))
+        for f, data in BASES.items():
+            with open(os.path.join(LOCAL.work, f), "wb") as out:
+                out.write(data)
     return LOCAL.work
 
 
@@ -174,14 +281,14 @@ WORK_FOLDERS = []
 
 def run_one(job):
     """Run one mutant; return (index, verdict, detail, target)."""
-    index, mdart, target, scene, data = job
+    index, mdart, target, (arguments, outputs, removable), data = job
     work = work_folder()
     with open(os.path.join(work, target), "wb") as f:
         f.write(data)
     before = set(os.listdir(work))
     try:
         try:
-            p = subprocess.run([mdart, "check", scene], cwd=work,
+            p = subprocess.run([mdart] + arguments, cwd=work,
                                stdin=subprocess.DEVNULL,
                                capture_output=True, timeout=TIME_LIMIT)
         except subprocess.TimeoutExpired:
@@ -195,9 +302,12 @@ def run_one(job):
         if BAD_WORDS.search(err) or BAD_WORDS.search(out):
             return index, "crash", "exception text: " + err.strip()[-300:], \
                 target
-        if after != before:
-            return index, "crash", "files left: %s" % sorted(after - before),\
-                target
+        if p.returncode != 0:
+            outputs, removable = set(), set()
+        if not after - before <= outputs or not before - after <= removable:
+            return index, "crash", "files left: %s, removed: %s" % (
+                sorted(after - before - outputs),
+                sorted(before - after - removable)), target
         if p.returncode == 1:
             lines = [l for l in err.split("\n") if l.strip()]
             if not any(ERROR_LINE.match(l) for l in lines):
@@ -215,12 +325,17 @@ def run_one(job):
                 shutil.rmtree(path, ignore_errors=True)
             else:
                 os.remove(path)
-        shutil.copyfile(os.path.join(SEEDS, target),
-                        os.path.join(work, target))
+        for f in set(SEED_NAMES) - set(os.listdir(work)):
+            # a file the tool removed (a completed state)
+            with open(os.path.join(work, f), "wb") as out:
+                out.write(ALL_FILES[f])
+        with open(os.path.join(work, target), "wb") as out:
+            out.write(ALL_FILES[target])
 
 
 ALL_SEEDS = []
 SEED_NAMES = []
+ALL_FILES = {}
 
 
 def main():
@@ -232,20 +347,24 @@ def main():
     ap.add_argument("--keep", default="build/fuzz-failures")
     a = ap.parse_args()
     mdart = os.path.abspath(a.mdart)
-    names = seed_files()
-    SEED_NAMES.extend(names)
     started = time.time()
-    seeds = {n: open(os.path.join(SEEDS, n), "rb").read() for n in names}
+    BASES.update(make_bases(mdart))
+    names = sorted(seed_files() + list(BASES))
+    SEED_NAMES.extend(names)
+    seeds = {n: open(os.path.join(SEEDS, n), "rb").read()
+             for n in seed_files()}
+    seeds.update(BASES)
+    ALL_FILES.update(seeds)
     ALL_SEEDS.extend(seeds.values())
-    targets = [n for n in names if scene_for(n, names)]
+    targets = [n for n in names if command_for(n, names)]
     rng = random.Random(a.seed)
     jobs = []
     for i in range(a.count):
         target = targets[i % len(targets)]
-        jobs.append((i, mdart, target, scene_for(target, names),
+        jobs.append((i, mdart, target, command_for(target, names),
                      mutate(target, seeds[target], rng)))
     # The seeds themselves must be accepted.
-    jobs += [(a.count + k, mdart, n, scene_for(n, names), seeds[n])
+    jobs += [(a.count + k, mdart, n, command_for(n, names), seeds[n])
              for k, n in enumerate(targets)]
     counts = {"accepted": 0, "rejected": 0, "crash": 0, "hang": 0}
     failures = []

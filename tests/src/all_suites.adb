@@ -43,6 +43,7 @@ with M_Dart.Objects.Blobs.Tests;
 with M_Dart.Objects.Isosurfaces.Tests;
 with M_Dart.Radiosity.Tests;
 with Hardening_Tests;
+with M_Dart.Limits.Tests;
 
 package body All_Suites is
 
@@ -95,6 +96,7 @@ package body All_Suites is
       Result.Add_Test (M_Dart.Objects.Isosurfaces.Tests.Suite);
       Result.Add_Test (M_Dart.Radiosity.Tests.Suite);
       Result.Add_Test (Hardening_Tests.Suite);
+      Result.Add_Test (M_Dart.Limits.Tests.Suite);
       return Result;
    end Suite;
 

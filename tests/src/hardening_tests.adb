@@ -202,6 +202,123 @@ package body Hardening_Tests is
          raise;
    end Test_Full_Disk;
 
+   procedure Test_Render_Full_Disk (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Mount_Point : constant String := Scratch ("hardening_render_tmpfs");
+      Target      : constant String := Mount_Point & "/picture.pfm";
+      Scene       : constant String := Scratch ("hardening_big.mdart");
+      Success     : Boolean;
+      Code        : Integer;
+      function Command (Line : String) return Integer is
+         Args : GNAT.OS_Lib.Argument_List_Access :=
+           GNAT.OS_Lib.Argument_String_To_List (Line);
+      begin
+         GNAT.OS_Lib.Spawn (Args (Args'First).all,
+                            Args (Args'First + 1 .. Args'Last), "/dev/null",
+                            Success, Code, Err_To_Out => True);
+         GNAT.OS_Lib.Free (Args);
+         return (if Success then Code else -1);
+      end Command;
+   begin
+      if not Ada.Directories.Exists (Mount_Point) then
+         Ada.Directories.Create_Directory (Mount_Point);
+      end if;
+      if Command ("/bin/mount -t tmpfs -o size=64k mdart-render-full "
+                  & Mount_Point) /= 0
+      then
+         Ada.Text_IO.Put_Line ("Hardening: render on a full disk: skipped"
+                               & " (mount -t tmpfs not permitted)");
+         return;
+      end if;
+      --  A 128 x 128 PFM is 196 KB: more than the 64 KB file system.
+      Write_Text (Scene, "settings { resolution 128 128 samples 1"
+                  & " integrator raycast }" & ASCII.LF & "sphere { }"
+                  & ASCII.LF & "light point { }" & ASCII.LF);
+      Write_Text (Target, "earlier picture");
+      declare
+         Full : constant Run_Result :=
+           Run ("render " & Scene & " -q -o " & Target);
+         Kept : constant String := Read_Text (Target);
+         Left : constant Natural := Part_Files (Mount_Point);
+         Read_Only : Run_Result;
+      begin
+         Code := Command ("/bin/mount -o remount,ro " & Mount_Point);
+         Read_Only := Run ("render " & Scene & " -q --resolution 4x4 -o "
+                           & Target);
+         declare
+            Still : constant String := Read_Text (Target);
+         begin
+            Code := Command ("/bin/umount " & Mount_Point);
+            Assert (Full.Status = 1
+                    and then Contains (To_String (Full.Output),
+                                       "error: " & Target & ": write failed:"
+                                       & " No space left on device")
+                    and then Contains (To_String (Full.Output), "untouched"),
+                    "a render into a full disk exits 1 with one clear"
+                    & " message:" & Full.Status'Image & " "
+                    & To_String (Full.Output));
+            Assert (Kept = "earlier picture" and then Left = 0,
+                    "the earlier picture is whole and no temporary file is"
+                    & " left:" & Kept'Length'Image & Left'Image);
+            Assert (Read_Only.Status = 1
+                    and then Contains (To_String (Read_Only.Output),
+                                       "Read-only file system")
+                    and then Still = "earlier picture",
+                    "a read-only folder: exit 1, the earlier file kept:"
+                    & Read_Only.Status'Image & " "
+                    & To_String (Read_Only.Output));
+         end;
+      end;
+   exception
+      when others =>
+         Code := Command ("/bin/umount " & Mount_Point);
+         raise;
+   end Test_Render_Full_Disk;
+
+   procedure Test_Radiosity_Huge_Corner (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      --  Found by AFL++ (fuzz_radiosity): a solution whose first patch has
+      --  a corner at x = 1e300 overflowed the corner averaging.
+      Scene    : constant String := Scratch ("hardening_rad.mdart");
+      Solution : constant String := Scratch ("hardening_rad.mdrad");
+      Picture  : constant String := Scratch ("hardening_rad.pfm");
+      R        : Run_Result;
+   begin
+      Write_Text (Scene, "settings { resolution 6 4 samples 1 integrator"
+                  & " radiosity radiosity { patch_size 2 iterations 4"
+                  & " final_gather false } }" & ASCII.LF
+                  & "rectangle { corner (-1, 0, -1) edge1 (2, 0, 0) edge2"
+                  & " (0, 0, 2) }" & ASCII.LF
+                  & "rectangle { corner (-0.3, 1.9, -0.3) edge1 (0.6, 0, 0)"
+                  & " edge2 (0, 0, 0.6) material emissive { color (1, 1, 1)"
+                  & " } }" & ASCII.LF);
+      R := Run ("render " & Scene & " -q -o " & Picture
+                & " --save-radiosity " & Solution);
+      Assert (R.Status = 0, "the solve: " & To_String (R.Output));
+      declare
+         Data : constant String := Read_Text (Solution);
+         Huge : constant String :=
+           --  1e300 as a little-endian IEEE 754 double (0x7E37E43C8800759C)
+           Character'Val (16#9C#) & Character'Val (16#75#)
+           & Character'Val (16#00#) & Character'Val (16#88#)
+           & Character'Val (16#3C#) & Character'Val (16#E4#)
+           & Character'Val (16#37#) & Character'Val (16#7E#);
+         First : constant Positive := Data'First + 19 + 8 + 8 + 7 * 8;
+         --  The magic line, the hash, the patch count, 7 header values:
+         --  the first patch's first corner's x.
+      begin
+         Write_Text (Solution, Data (Data'First .. First - 1) & Huge
+                     & Data (First + 8 .. Data'Last));
+      end;
+      R := Run ("render " & Scene & " -q -o " & Picture
+                & " --load-radiosity " & Solution);
+      Assert (R.Status in 0 | 1
+              and then not Contains (To_String (R.Output), "internal")
+              and then not Contains (To_String (R.Output), "ERROR"),
+              "a corner at 1e300: exit 0 or 1, no exception:"
+              & R.Status'Image & " " & To_String (R.Output));
+   end Test_Radiosity_Huge_Corner;
+
    procedure Test_Picture_Size_Limit (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       Scene  : constant String := Scratch ("hardening_size.mdart");
@@ -352,6 +469,10 @@ package body Hardening_Tests is
                         "an uncreatable output leaves the earlier file");
       Register_Routine (T, Test_Full_Disk'Access,
                         "a full disk leaves the earlier file (tmpfs)");
+      Register_Routine (T, Test_Render_Full_Disk'Access,
+                        "mdart render on a full or read-only tmpfs");
+      Register_Routine (T, Test_Radiosity_Huge_Corner'Access,
+                        "a radiosity file with a corner at 1e300");
       Register_Routine (T, Test_Picture_Size_Limit'Access,
                         "picture size limit, M_DART_MAX_PIXELS");
       Register_Routine (T, Test_Nesting_Limit'Access,

@@ -615,7 +615,8 @@ package body M_Dart.Mesh_Files.Tests is
              & "property list float int vertex_indices" & LF);
       Expect_Error (Path, Path & ":8: bad header: list count type 'float'"
                     & " is not an integer type");
-      Write (Path, ASCII_Start & "0 0 0" & LF & "1 0 1.5.2" & LF);
+      Write (Path, ASCII_Start & "0 0 0" & LF & "1 0 1.5.2" & LF & "0 1 0"
+             & LF & "3 0 1 2" & LF);
       Expect_Error (Path, Path & ":11: bad number '1.5.2'");
       Write (Path, ASCII_Start & "0 0 0 1 0 0 0 1 0" & LF & "3 0 1 3" & LF);
       Expect_Error (Path, Path & ":11: vertex index 3 out of range"
@@ -632,14 +633,16 @@ package body M_Dart.Mesh_Files.Tests is
       Expect_Error (Path, Path & ":11: truncated data in element 'face'"
                     & " (item 1 of 1)");
 
-      --  Binary: the third vertex (item 3) stops after its red, z and x,
-      --  so its double y, at byte H + 2 · 37 + 9, is missing.
+      --  Binary: the third vertex (item 3) stops after its red, z and x:
+      --  4 vertices of 37 bytes cannot be in the 86 bytes after the
+      --  header, refused there before anything is read (issue 13).
       Write (Path, LE_Header & LE_Vertex (Reference_Bits (0))
              & LE_Vertex (Reference_Bits (1))
              & LE_Vertex (Reference_Bits (2)) (1 .. 12));
-      Expect_Error (Path, Path & ": byte"
-                    & Natural'Image (LE_Header'Length + 2 * 37 + 9)
-                    & ": truncated data in element 'vertex' (item 3 of 4)");
+      Expect_Error (Path, Path & ":3: element 'vertex' declares 4 items,"
+                    & " which need at least 148 bytes (with the elements"
+                    & " before it), but the file has 86 bytes after its"
+                    & " header");
       --  The fourth index of the second face, 7, at byte H + 4 · 37 + 14
       --  + 1 + 3 · 4.
       Write (Path, LE_Header & LE_Vertices & LE_Faces (7));
@@ -648,7 +651,8 @@ package body M_Dart.Mesh_Files.Tests is
                     & ": vertex index 7 out of range (4 defined)");
       --  A vertex x that is NaN (7FC0_0000), at byte H + 5.
       Write (Path, LE_Header & LE (7, 1) & LE (0, 4) & LE (16#7FC0_0000#, 4)
-             & LE_Vertices);
+             & LE_Vertices & LE_Faces (1));
+      --  (As long as a whole file: the counts fit its size.)
       Expect_Error (Path, Path & ": byte"
                     & Natural'Image (LE_Header'Length + 5)
                     & ": bad coordinate (not a finite single-precision"
@@ -720,9 +724,13 @@ package body M_Dart.Mesh_Files.Tests is
       Expect_Error (Path, Path & ": byte"
                     & Natural'Image (H + 48 + 13 + 17 + 9)
                     & ": vertex index -1 out of range (4 defined)");
+      --  Two vertices of four: refused at the header (issue 13), before
+      --  anything is allocated.
       Write (Path, Fast_Header & Fast_Vertices (1 .. 32));
-      Expect_Error (Path, Path & ": byte" & Natural'Image (H + 32)
-                    & ": truncated data in element 'vertex' (item 3 of 4)");
+      Expect_Error (Path, Path & ":3: element 'vertex' declares 4 items,"
+                    & " which need at least 48 bytes (with the elements"
+                    & " before it), but the file has 32 bytes after its"
+                    & " header");
       Write (Path, Fast_Header & Fast_Vertices (1 .. 16) & LE (16#7FC0_0000#, 4)
              & Fast_Vertices (21 .. 48) & Fast_Faces (3));
       Expect_Error (Path, Path & ": byte" & Natural'Image (H + 16)

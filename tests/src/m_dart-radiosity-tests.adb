@@ -2,6 +2,7 @@ with Ada.Directories;
 with Ada.Exceptions;
 with Ada.Numerics.Generic_Elementary_Functions;
 with Ada.Strings.Fixed;
+with Ada.Strings.Unbounded;
 with Ada.Unchecked_Deallocation;
 with AUnit.Assertions;          use AUnit.Assertions;
 with AUnit.Test_Cases;          use AUnit.Test_Cases;
@@ -544,6 +545,274 @@ package body M_Dart.Radiosity.Tests is
       Ada.Directories.Delete_File (Path);
    end Test_Round_Trip;
 
+   ---------------------------------------------
+   -- Meshing of curved objects, CSG, textures --
+   ---------------------------------------------
+
+   function Meshed_Area (Text : String) return LARGE_FLOAT is
+      --  The total area of the patches of the scene Text (one object),
+      --  which must be meshed without a warning.
+      W        : constant Scenes.World := Load (Text);
+      Patches  : Patch_Vectors.Vector;
+      Warnings : Scenes.String_Vectors.Vector;
+      Sum      : LARGE_FLOAT := 0.0;
+   begin
+      Meshing.Mesh_World (W, W.Settings.Patch_Size, Patches, Warnings);
+      Assert (Warnings.Is_Empty, "meshing warned: "
+              & (if Warnings.Is_Empty then ""
+                 else Ada.Strings.Unbounded.To_String
+                        (Warnings.First_Element)));
+      Assert (not Patches.Is_Empty, "no patch");
+      for I in 1 .. Natural (Patches.Length) loop
+         Sum := Sum + Patches.Element (I).Area;
+         Assert (Patches.Element (I).Size <= W.Settings.Patch_Size * 1.0001,
+                 "patch" & I'Image & " larger than patch_size:"
+                 & Patches.Element (I).Size'Image);
+      end loop;
+      return Sum;
+   end Meshed_Area;
+
+   Fine : constant String := "settings { radiosity { patch_size 0.1 } }" & LF;
+
+   procedure Test_Curved_Areas (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Pi : constant LARGE_FLOAT := MyPI;
+      --  With patch_size 0.1 every circle of radius 0.5 below is cut into
+      --  at least 32 chords: a regular n-gon has (sin (2 pi / n) / (2 pi
+      --  / n)) of the disc's area, 1 - 0.64 % for n = 32, and its
+      --  perimeter (sin (pi / n) / (pi / n)) of the circle's, 1 - 0.16 %:
+      --  1 % covers both.  The torus's tube (radius 0.25, 16 chords) loses
+      --  0.64 % of its perimeter, the circle round the axis 0.03 %.
+   begin
+      Expect_Near (Meshed_Area (Fine & "cylinder { radius 0.5 }"),
+                   2.0 * Pi * 0.5 * 1.0 + 2.0 * Pi * 0.25, 0.01,
+                   "capped cylinder r 0.5 h 1: 2 pi r h + 2 pi r^2");
+      Expect_Near (Meshed_Area (Fine & "cylinder { radius 0.5 open true }"),
+                   2.0 * (2.0 * Pi * 0.5 * 1.0), 0.01,
+                   "open cylinder: both sides of the tube");
+      Expect_Near (Meshed_Area (Fine & "cone { base_radius 0.5 }"),
+                   Pi * 0.5 * EF.Sqrt (0.25 + 1.0) + Pi * 0.25, 0.01,
+                   "cone r 0.5 h 1: pi r s + pi r^2");
+      Expect_Near (Meshed_Area (Fine & "cone { base_radius 0.5 "
+                                & "top_radius 0.25 }"),
+                   Pi * 0.75 * EF.Sqrt (0.0625 + 1.0)
+                   + Pi * 0.25 + Pi * 0.0625, 0.01,
+                   "frustum r 0.5 / 0.25: pi (r1 + r2) s + the caps");
+      Expect_Near (Meshed_Area (Fine & "torus { major 1 minor 0.25 }"),
+                   4.0 * Pi * Pi * 1.0 * 0.25, 0.01,
+                   "torus: 4 pi^2 R r");
+      Expect_Near (Meshed_Area (Fine & "define c cylinder { radius 0.25 }"
+                                & LF & "instance { of c  scale 2 "
+                                & "rotate x 90 translate (1, 2, 3) }"),
+                   2.0 * Pi * 0.5 * 2.0 + 2.0 * Pi * 0.25, 0.01,
+                   "instance of a cylinder scaled by 2");
+   end Test_Curved_Areas;
+
+   procedure Test_Implicit_Areas (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Pi : constant LARGE_FLOAT := MyPI;
+      --  Marching tetrahedra put the vertices on the surface: the
+      --  triangles are chords of cells of 0.1 / sqrt 3 (0.058), whose
+      --  area falls short of the sphere's by about (h / r)² / 4, under
+      --  0.2 % for r = 0.5; their jagged arrangement adds some: 2 %.
+   begin
+      --  One ball of radius 1, strength 1, threshold 0.25: the sphere of
+      --  radius sqrt (1 - sqrt (0.25)) = sqrt 0.5.
+      Expect_Near (Meshed_Area (Fine & "blob { threshold 0.25 ball { center"
+                                & " (0, 0, 0) radius 1 strength 1 } }"),
+                   4.0 * Pi * 0.5, 0.02,
+                   "blob of one ball: 4 pi r^2, r^2 = 0.5");
+      Expect_Near (Meshed_Area (Fine & "isosurface { function sqrt (x*x + "
+                                & "y*y + z*z) threshold 0.5 bounds box { "
+                                & "min (-1, -1, -1) max (1, 1, 1) } "
+                                & "lipschitz 1 }"),
+                   Pi, 0.02, "isosurface |p| = 0.5: 4 pi r^2");
+      --  The isosurface cut by its box: a cube of side 1 (|p|² < 100
+      --  everywhere in the box, so the solid is the whole box).  The
+      --  tetrahedra chamfer its 12 edges: each loses at most a strip
+      --  (2 - sqrt 2) h wide, h = 0.1 / sqrt 3.
+      declare
+         Got : constant LARGE_FLOAT :=
+           Meshed_Area (Fine & "isosurface { function x*x + y*y "
+                        & "threshold 100 bounds box { min (0, 0, 0)"
+                        & " max (1, 1, 1) } lipschitz 4 }");
+         Least : constant LARGE_FLOAT :=
+           6.0 - 12.0 * (2.0 - EF.Sqrt (2.0)) * 0.1 / EF.Sqrt (3.0);
+      begin
+         Assert (Got in Least .. 6.0 * 1.001,
+                 "isosurface filling its box: the box's faces, chamfered:"
+                 & Got'Image & " not in" & Least'Image & " .. 6");
+      end;
+   end Test_Implicit_Areas;
+
+   procedure Test_CSG_Area (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      Pi : constant LARGE_FLOAT := MyPI;
+      --  A unit cube less a ball of radius 0.4 centred on its top face:
+      --  6 - pi r² (the hole) + 2 pi r² (the hemispherical dent); the
+      --  hole and the dent are 0.50 and 1.01, so keeping or dropping
+      --  either wrongly misses by 8 % or more.  Sphere chords (16 × 32)
+      --  lose 0.5 % of the dent and the pieces along the seam are at most
+      --  0.1 / 16: 1 %.
+      Want : constant LARGE_FLOAT := 6.0 + Pi * 0.16;
+   begin
+      Expect_Near (Meshed_Area (Fine & "difference { box { min (-0.5, -0.5,"
+                                & " -0.5) max (0.5, 0.5, 0.5) } sphere { "
+                                & "center (0, 0.5, 0) radius 0.4 } }"),
+                   Want, 0.01, "box less a ball: 6 + pi r^2");
+      --  The same cube and ball intersected: the cap of the ball inside
+      --  the cube (the lower hemisphere, 2 pi r²) and the disc of the top
+      --  face inside the ball (pi r²).
+      Expect_Near (Meshed_Area (Fine & "intersection { box { min (-0.5, "
+                                & "-0.5, -0.5) max (0.5, 0.5, 0.5) } sphere {"
+                                & " center (0, 0.5, 0) radius 0.4 } }"),
+                   3.0 * Pi * 0.16, 0.015, "box and ball: 3 pi r^2");
+      --  A merge of two overlapping unit spheres at distance 1: each
+      --  loses a cap of height 1/2, 2 pi r h = pi, of its 4 pi.
+      Expect_Near (Meshed_Area (Fine & "merge { sphere { } sphere { center"
+                                & " (1, 0, 0) } }"),
+                   2.0 * 3.0 * Pi, 0.01, "merge of two spheres: 2 × 3 pi");
+   end Test_CSG_Area;
+
+   procedure Test_Texture_Average (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      --  A 0.8 × 0.8 wall in the plane z = 0.05 (the middle of a layer of
+      --  checks) checkered by squares of 0.1, cut into patches of 0.4: a
+      --  patch covers 4 × 4 squares, half of each color, so its
+      --  reflectance is the mean of the two.
+      W : constant Scenes.World := Load
+        ("settings { radiosity { patch_size 0.4 } }" & LF
+         & "material chk matte { color checker { even (0.8, 0.6, 0.2) "
+         & "odd (0.2, 0.4, 0.6) size 0.1 } }" & LF
+         & "rectangle { corner (0, 0, 0.05) edge1 (0.8, 0, 0) "
+         & "edge2 (0, 0.8, 0) material chk }");
+      Patches  : Patch_Vectors.Vector;
+      Warnings : Scenes.String_Vectors.Vector;
+   begin
+      Meshing.Mesh_World (W, W.Settings.Patch_Size, Patches, Warnings);
+      Assert (Natural (Patches.Length) = 8, "patches:" & Patches.Length'Image);
+      for I in 1 .. Natural (Patches.Length) loop
+         declare
+            Rho : constant RGB_Color := Patches.Element (I).Reflectance;
+         begin
+            Expect_Near (Rho.R, 0.5, 0.01, "red of patch" & I'Image);
+            Expect_Near (Rho.G, 0.5, 0.01, "green of patch" & I'Image);
+            Expect_Near (Rho.B, 0.4, 0.01, "blue of patch" & I'Image);
+         end;
+      end loop;
+   end Test_Texture_Average;
+
+   function On_Sphere (P : Patch) return Boolean is
+     (GetY (P.Centre) > 1.0);
+
+   procedure Test_True_Occluder (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      --  A small square (0.02) on the floor under a sphere of radius 0.5
+      --  whose centre is 2 above it: the form factor of a point to a
+      --  sphere on its normal is (r / d)² = 1/16.  The sphere is cut as
+      --  coarsely as it can be (4 × 8 patches, patch_size 10): the
+      --  polyhedron's shadow is an octagon inscribed in the circle, 10 %
+      --  smaller, so only rays against the true sphere find 1/16.
+      W : constant Scenes.World := Load
+        ("settings { radiosity { patch_size 10 } }" & LF
+         & "rectangle { corner (-0.01, 0, -0.01) edge1 (0, 0, 0.02) "
+         & "edge2 (0.02, 0, 0) }" & LF
+         & "sphere { center (0, 2, 0) radius 0.5 }");
+   begin
+      Expect_Near (Surface_Factor (W, Floor_Up'Access, On_Sphere'Access,
+                                  300 * 300),
+                   1.0 / 16.0, 0.02,
+                   "F from a point to a sphere on its normal, (r / d)^2");
+   end Test_True_Occluder;
+
+   procedure Test_Subdivision_Rows (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      --  A floor lit by a point light under a box: its sharp shadow makes
+      --  one pass of subdivision split patches.  Solve carries the kept
+      --  patches' rows over (only the children's rows are cast); the same
+      --  refined mesh solved with every row cast afresh (another seed)
+      --  must give the same light: the floor's power within 1 %, and the
+      --  floor patches' RMS difference no more than 1.5 times the one
+      --  between two solves with every row cast (with two more seeds):
+      --  the Monte Carlo noise of 400 rays a row, ±20 % on the smallest
+      --  patches, is what separates them.
+      W : constant Scenes.World := Load
+        ("settings { radiosity { patch_size 0.25  subdivide 1 } }" & LF
+         & "material m matte { color 0.8 }" & LF
+         & "rectangle { corner (-1, 0, -1) edge1 (0, 0, 2) "
+         & "edge2 (2, 0, 0) material m }" & LF
+         & "box { min (-1, 0.4, -1) max (1, 0.5, 1) material m }" & LF
+         & "box { min (-0.2, 0.05, -0.2) max (0.2, 0.15, 0.2) "
+         & "material m }" & LF
+         & "light point { position (0.1, 0.3, 0.05)  color 1  "
+         & "intensity 0.2 }");
+      use type Random.Unsigned_64;
+      S       : Solution_Access;
+      F       : constant Solution_Access := Meshed (W);
+      Traced  : Long_Long_Integer := 0;
+      Split   : Natural;
+
+      procedure Solve_All (Seed : Random.Unsigned_64) is
+         E : Color_Array (1 .. Patch_Count (F.all));
+      begin
+         FF.Compute_All (W, F.all, Scenes.Ray_Cast_Form_Factors, 400, Seed,
+                         2, Traced);
+         Solvers.Initial_Light (W, F.all, E, Traced);
+         Solvers.Progressive (F.all, E, W.Settings.Iterations,
+                              W.Settings.Tolerance);
+         Average_Corners (F.all);
+      end Solve_All;
+
+      function Floor_Power (X : Solution) return LARGE_FLOAT is
+         Sum : LARGE_FLOAT := 0.0;
+      begin
+         for I in 1 .. Patch_Count (X) loop
+            if Floor_Up (X.Patches (I)) then
+               Sum := Sum + X.Patches (I).Area
+                 * Luminance (X.Radiance (I));
+            end if;
+         end loop;
+         return Sum;
+      end Floor_Power;
+   begin
+      Solvers.Solve (W, S, null, 2, 400);
+      Solve_All (W.Settings.Seed);
+      Solvers.Subdivide (W, F.all, 1, 400, 2, Split);
+      Assert (Split > 0, "nothing was split");
+      Assert (Patch_Count (F.all) = Patch_Count (S.all),
+              "the refined meshes differ:" & Patch_Count (F.all)'Image
+              & Patch_Count (S.all)'Image);
+      for I in 1 .. Patch_Count (F.all) loop
+         Assert (Distance (F.Patches (I).Centre, S.Patches (I).Centre)
+                   < 1.0E-12, "the refined meshes differ at" & I'Image);
+      end loop;
+      Solve_All (W.Settings.Seed + 17);
+      declare
+         Power : constant LARGE_FLOAT := Floor_Power (F.all);
+         Fresh : constant Color_Array := F.Radiance.all;
+         Area  : LARGE_FLOAT := 0.0;
+         Carried_Error, Noise : LARGE_FLOAT := 0.0;
+      begin
+         Expect_Near (Floor_Power (S.all), Power, 0.01,
+                      "floor power, rows carried against rows cast");
+         Solve_All (W.Settings.Seed + 29);
+         for I in 1 .. Patch_Count (F.all) loop
+            if Floor_Up (F.Patches (I)) then
+               Area := Area + F.Patches (I).Area;
+               Carried_Error := Carried_Error + F.Patches (I).Area
+                 * (Luminance (S.Radiance (I)) - Luminance (Fresh (I))) ** 2;
+               Noise := Noise + F.Patches (I).Area
+                 * (Luminance (F.Radiance (I)) - Luminance (Fresh (I))) ** 2;
+            end if;
+         end loop;
+         Carried_Error := EF.Sqrt (Carried_Error / Area);
+         Noise := EF.Sqrt (Noise / Area);
+         Assert (Carried_Error <= 1.5 * Noise,
+                 "carried rows differ from cast ones by" & Carried_Error'Image
+                 & " (RMS), two casts by" & Noise'Image);
+      end;
+   end Test_Subdivision_Rows;
+
    overriding procedure Register_Tests (T : in out Case_Type) is
    begin
       Register_Routine (T, Test_Analytic_Checks'Access,
@@ -564,6 +833,18 @@ package body M_Dart.Radiosity.Tests is
                         "Radiosity: Cornell box against the path tracer");
       Register_Routine (T, Test_Round_Trip'Access,
                         "Radiosity: save/load round trip");
+      Register_Routine (T, Test_Curved_Areas'Access,
+                        "Radiosity: meshed area of cylinders, cones, tori");
+      Register_Routine (T, Test_Implicit_Areas'Access,
+                        "Radiosity: meshed area of blobs, isosurfaces");
+      Register_Routine (T, Test_CSG_Area'Access,
+                        "Radiosity: meshed area of CSG results");
+      Register_Routine (T, Test_Texture_Average'Access,
+                        "Radiosity: textured reflectance averaged");
+      Register_Routine (T, Test_True_Occluder'Access,
+                        "Radiosity: form factor to the true sphere");
+      Register_Routine (T, Test_Subdivision_Rows'Access,
+                        "Radiosity: subdivision carries the rows over");
    end Register_Tests;
 
    function Suite return AUnit.Test_Suites.Access_Test_Suite is

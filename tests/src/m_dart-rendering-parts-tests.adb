@@ -56,13 +56,18 @@ package body M_Dart.Rendering.Parts.Tests is
 
    function Render_Region
      (W : Scenes.World; R : Pixel_Region; Threads : Positive;
-      Tile_Size : Positive; Passes : Natural := 0) return Images.Image
+      Tile_Size : Positive; Passes : Natural := 0; Side : Natural := 0)
+      return Images.Image
    is
       C      : Canvas;
       Stats  : Statistics;
       Unused : AOV_Pictures;
    begin
-      C.Initialize (Width, Height);
+      if Side > 0 then
+         C.Initialize (Side, Side);
+      else
+         C.Initialize (Width, Height);
+      end if;
       Render (W, C, Stats, (Time_Limit => 0.0, Passes => Passes), No_AOVs,
               Unused, Threads, Tile_Size, Region => R);
       return C.Picture;
@@ -370,6 +375,171 @@ package body M_Dart.Rendering.Parts.Tests is
       end;
    end Test_Merge_Refuses;
 
+   ----------------
+   -- Cost tiles --
+   ----------------
+
+   type Cost_Case is new Test_Case with null record;
+   type Cost_Access is access all Cost_Case;
+   overriding procedure Register_Tests (T : in out Cost_Case);
+   overriding function Name (T : Cost_Case) return AUnit.Message_String is
+     (AUnit.Format ("Cost tiles"));
+
+   procedure Test_Balanced_Cover (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+   begin
+      for Step in 1 .. 4 loop
+         for H in 1 .. 40 loop
+            declare
+               Costs : Cost_Profile ((H - 1) / Step + 1);
+               Total, Most : Long_Long_Integer := 0;
+            begin
+               Costs.Step := Step;
+               Costs.Height := H;
+               for B in Costs.Band'Range loop
+                  --  Uneven, with zeros (a row costs at least 1).
+                  Costs.Band (B) := Long_Long_Integer ((B * 37 + H) mod 11);
+               end loop;
+               for Row in 0 .. H - 1 loop
+                  Total := Total + Row_Cost (Costs, Row);
+                  Most := Long_Long_Integer'Max (Most, Row_Cost (Costs, Row));
+               end loop;
+               for N in 1 .. H loop
+                  declare
+                     Next : Natural := 0;
+                     NN   : constant Long_Long_Integer := Long_Long_Integer (N);
+                  begin
+                     for K in 0 .. N - 1 loop
+                        declare
+                           R : constant Pixel_Region :=
+                             Balanced_Tile_Region ((K, N), 5, Costs);
+                           Cost : Long_Long_Integer := 0;
+                        begin
+                           Assert (R.X0 = 0 and then R.X1 = 5
+                                   and then R.Y0 = Next
+                                   and then R.Y1 > R.Y0,
+                                   "tile" & K'Image & " of" & N'Image
+                                   & " (height" & H'Image & ", step"
+                                   & Step'Image & ") is the band of rows"
+                                   & " after the last, not empty:"
+                                   & Image (R));
+                           for Row in R.Y0 .. R.Y1 - 1 loop
+                              Cost := Cost + Row_Cost (Costs, Row);
+                           end loop;
+                           --  Each boundary is the row boundary nearest its
+                           --  goal (k/N of the total), so within half the
+                           --  dearest row of it when no row costs more than
+                           --  a tile should: a band is within one row.
+                           if Most * NN <= Total then
+                              Assert (abs (Cost * NN - Total) <= Most * NN,
+                                      "tile" & K'Image & " of" & N'Image
+                                      & " (height" & H'Image & ") costs"
+                                      & Cost'Image & ", more than one row"
+                                      & " (" & Most'Image & ") from the"
+                                      & " share" & Long_Long_Integer'Image
+                                        (Total / NN));
+                           end if;
+                           Next := R.Y1;
+                        end;
+                     end loop;
+                     Assert (Next = H, "the tiles end at the last row");
+                  end;
+               end loop;
+            end;
+         end loop;
+      end loop;
+   end Test_Balanced_Cover;
+
+   Top_Side : constant := 64;
+
+   Top_Scene : constant String :=
+     "settings { resolution 64 64  samples 1  background (0.1, 0.2, 0.3) }"
+     & ASCII.LF
+     & "camera orthographic { position (0, 0, 8)  look_at (0, 0, 0)"
+     & "  width 8 }" & ASCII.LF
+     & "rectangle { corner (-10, 2.1, 0)  edge1 (20, 0, 0)"
+     & "  edge2 (0, 8, 0)  material matte { color 0.7 } }" & ASCII.LF
+     & "light point { position (0, 0, 5)  intensity 10 }" & ASCII.LF
+     & "light point { position (3, 3, 5)  intensity 10 }" & ASCII.LF;
+   --  A square view of y in [-4, 4]; the rectangle fills the rows whose
+   --  centres are above y = 2.1, rows 0 .. 14 (row r's centre is at
+   --  y = 4 - 8 (r + 0.5) / 64), so the probes of rows 4 and 12 hit it and
+   --  those of rows 20, 28, ... see the background.
+
+   procedure Test_Top_Quarter (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      W     : Scenes.World;
+      Hit   : constant Long_Long_Integer :=
+        Top_Side * (Pixel_Cost + 3 * Ray_Cost);
+      Miss  : constant Long_Long_Integer := Top_Side * (Pixel_Cost + Ray_Cost);
+      --  A row of probes on the rectangle: each traces its camera ray and
+      --  one shadow ray per light; on the background, the camera ray only
+      --  (no mesh: no traversal work).
+      Expected : constant array (0 .. 4) of Natural := [0, 8, 18, 41, 64];
+      --  The rows cost 19·64 (0 .. 15) and 7·64 (16 .. 63): 640·64 in all,
+      --  160·64 per tile.  Boundary 1: 8 rows (152) is nearer 160 than 9
+      --  (171); boundary 2: 16 rows and 2 (318 against 320) rather than 3
+      --  (325); boundary 3: 16 and 25 (479 against 480).
+   begin
+      Scene_Files.Load_String (Top_Scene, "top.mdart", W);
+      declare
+         Costs : constant Cost_Profile :=
+           Estimate_Costs (W, Top_Side, Top_Side);
+         Whole : constant Images.Image :=
+           Render_Region (W, Whole_Image, 2, Default_Tile_Size,
+                          Side => Top_Side);
+      begin
+         Assert (Costs.Step = 8 and then Costs.Bands = 8,
+                 "64 rows are probed in 8 bands of 8:" & Costs.Step'Image
+                 & Costs.Bands'Image);
+         for Row in 0 .. Top_Side - 1 loop
+            Assert (Row_Cost (Costs, Row) = (if Row < 16 then Hit else Miss),
+                    "row" & Row'Image & " costs"
+                    & Row_Cost (Costs, Row)'Image & ", expected"
+                    & Long_Long_Integer'Image
+                      (if Row < 16 then Hit else Miss));
+         end loop;
+         for K in 0 .. 3 loop
+            declare
+               R     : constant Pixel_Region :=
+                 Balanced_Tile_Region ((K, 4), Top_Side, Costs);
+               Equal : constant Pixel_Region :=
+                 Tile_Region ((K, 4), Top_Side, Top_Side);
+               Part  : constant Images.Image :=
+                 Render_Region (W, R, 1, 7, Side => Top_Side);
+            begin
+               Assert (R = (0, Expected (K), Top_Side, Expected (K + 1)),
+                       "cost-balanced tile" & K'Image & "/4 is"
+                       & Image (R) & ", expected rows" & Expected (K)'Image
+                       & " .." & Expected (K + 1)'Image);
+               Assert (K = 3 or else R /= Equal,
+                       "tile" & K'Image & "/4 is not the equal-row band");
+               for Y in 0 .. Top_Side - 1 loop
+                  for X in 0 .. Top_Side - 1 loop
+                     if Y in R.Y0 .. R.Y1 - 1
+                       and then Part.Get (X, Y) /= Whole.Get (X, Y)
+                     then
+                        Assert (False, "pixel" & X'Image & Y'Image
+                                & " of tile" & K'Image
+                                & " is not the whole render's");
+                     end if;
+                  end loop;
+               end loop;
+            end;
+         end loop;
+      end;
+   end Test_Top_Quarter;
+
+   overriding procedure Register_Tests (T : in out Cost_Case) is
+   begin
+      Register_Routine (T, Test_Balanced_Cover'Access,
+                        "balanced bands cover the rows once, each within"
+                        & " one row's cost of its share");
+      Register_Routine (T, Test_Top_Quarter'Access,
+                        "geometry in the top quarter: analytic costs and"
+                        & " bands, tiles = the whole render");
+   end Register_Tests;
+
    overriding procedure Register_Tests (T : in out Case_Type) is
    begin
       Register_Routine (T, Test_Region_Is_The_Whole_Renders'Access,
@@ -389,6 +559,7 @@ package body M_Dart.Rendering.Parts.Tests is
         new AUnit.Test_Suites.Test_Suite;
    begin
       Result.Add_Test (Case_Access'(new Case_Type));
+      Result.Add_Test (Cost_Access'(new Cost_Case));
       return Result;
    end Suite;
 

@@ -229,6 +229,11 @@ package body M_Dart.Scene_Files.Tests is
       Expect_Hit (Load ("sphere { matrix [1, 0, 0, 5,  0, 1, 0, 0,  "
                         & "0, 0, 1, 0,  0, 0, 0, 1] }"),
                   P3 (5.0, 0.0, 10.0), Down, P3 (5.0, 0.0, 1.0), "matrix");
+      --  The same numbers separated by white space only.
+      Expect_Hit (Load ("sphere { matrix [1 0 0 5  0 1 0 0  "
+                        & "0 0 1 0  0 0 0 1] }"),
+                  P3 (5.0, 0.0, 10.0), Down, P3 (5.0, 0.0, 1.0),
+                  "matrix without commas");
    end Test_Sphere_Placement;
 
    procedure Test_Shadows_And_Materials (T : in out Test_Case'Class) is
@@ -884,11 +889,13 @@ package body M_Dart.Scene_Files.Tests is
       Expect_Error ("for i in 0 .. 2000000 { }",
                     "t.mdart:1:1: error: this loop would make 2000001 "
                     & "passes, more than a scene may make (1000000 passes of"
-                    & " all loops together)");
+                    & " all loops together; set M_DART_MAX_LOOP_PASSES to"
+                    & " raise it)");
       Expect_Error ("for i in 0 .. 1000 { for j in 0 .. 1000 { } }",
                     "t.mdart:1:22: error: this loop would make 1001 passes, "
                     & "more than a scene may make (1000000 passes of all "
-                    & "loops together)");
+                    & "loops together; set M_DART_MAX_LOOP_PASSES to raise"
+                    & " it)");
       Expect_Error ("for i in 0 .. 1.5 { }",
                     "t.mdart:1:15: error: 'for' must be a whole number from "
                     & "-1e+15 to 1e+15, not 1.5");
@@ -1739,8 +1746,16 @@ package body M_Dart.Scene_Files.Tests is
                     "t.mdart:1:1: error: the triangle needs its 'vertices "
                     & "[p1, p2, p3]'");
       Expect_Error ("triangle { vertices [(0, 0, 0) (1, 0, 0)] }",
+                    "t.mdart:1:12: error: a triangle has three 'vertices', "
+                    & "not 2");
+      --  (List items may be separated by white space alone.)
+      Expect_Error ("triangle { vertices [(0, 0, 0) { (1, 0, 0)] }",
                     "t.mdart:1:32: error: expected ',' or ']' in the list of"
-                    & " 'vertices', got '('");
+                    & " 'vertices', got '{'");
+      Expect_Error ("sphere { matrix [1 0 0 0  0 1 0 0  0 0 1 0  0 0 0 -1] }",
+                    "t.mdart:1:17: error: 'matrix' needs 16 numbers (4 rows"
+                    & " of 4), not 15 (without commas, '0 -1' is one number,"
+                    & " 0 - 1: separate the numbers with commas)");
       Expect_Error ("mesh { }",
                     "t.mdart:1:1: error: the mesh needs a 'file' or inline "
                     & "'points' and 'faces'");

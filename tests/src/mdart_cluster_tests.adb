@@ -272,8 +272,8 @@ package body Mdart_Cluster_Tests is
       Expect ("merge -o " & File ("bad.pfm") & " " & File ("raycast_t0.mdpart")
               & " " & File ("raycast_t1.mdpart") & " "
               & File ("raycast_t3.mdpart"), 1,
-              "the region 0,10,30,15 (X0,Y0,X1,Y1; X1 and Y1 exclusive) of"
-              & " the 30x21 picture: missing tile 2/4");
+              "(X0,Y0,X1,Y1; X1 and Y1 exclusive) of the 30x21 picture:"
+              & " missing tile 2/4");
       Expect ("merge -o " & File ("bad.pfm") & " " & File ("raycast_t0.mdpart")
               & " " & File ("raycast_t1.mdpart") & " "
               & File ("raycast_t2.mdpart") & " "
@@ -341,7 +341,7 @@ package body Mdart_Cluster_Tests is
                       To_Unbounded_String ("#SBATCH --time=00:10:00"),
                       To_Unbounded_String ("--tile ""$ID/$TILES"""),
                       To_Unbounded_String ("TILES=4"),
-                      To_Unbounded_String ("RENDER_OPTIONS='--spp 8'"),
+                      To_Unbounded_String ("RENDER_OPTIONS=('--spp' '8')"),
                       To_Unbounded_String ("ID=$SLURM_ARRAY_TASK_ID")]
          loop
             Assert (Contains (Render_Script, To_String (Part)),
@@ -421,6 +421,266 @@ package body Mdart_Cluster_Tests is
       end;
    end Test_Submit;
 
+   function Run_Words (Program : String; Words : String_List)
+     return Run_Result
+   is
+      Args : GNAT.OS_Lib.Argument_List (Words'Range);
+   begin
+      for I in Words'Range loop
+         Args (I) := new String'(To_String (Words (I)));
+      end loop;
+      return R : constant Run_Result :=
+        Run_Program (Program, Args, File ("output.txt"))
+      do
+         for A of Args loop
+            GNAT.OS_Lib.Free (A);
+         end loop;
+      end return;
+   end Run_Words;
+   --  Program run with the words Words, spaces and all.
+
+   procedure Test_Submit_Forwards (T : in out Test_Case'Class) is
+      pragma Unreferenced (T);
+      function "+" (S : String) return Unbounded_String
+        renames To_Unbounded_String;
+      Folder   : constant String := File ("sub dir");
+      Scene    : constant String := Folder & "/my scene.mdart";
+      Solution : constant String := Folder & "/it's.rad";
+      Dir      : constant String := File ("fwd-job");
+      Options  : constant String_List :=
+        [+"--load-radiosity", +Solution, +"--spp", +"2", +"--tone-map",
+         +"aces", +"--exposure", +"-0.5", +"--tile-split", +"rows"];
+      --  Each changes the picture but --load-radiosity (the tasks would
+      --  solve alike) and --tile-split (the bands, not the pixels).
+      R : Run_Result;
+   begin
+      Ada.Directories.Create_Path (Folder);
+      Write_Text (Scene,
+                  "settings { resolution 16 12  samples 1"
+                  & "  integrator radiosity"
+                  & "  radiosity { patch_size 0.5  gather 2 } }" & ASCII.LF
+                  & "camera perspective { position (0, 0.5, 4)"
+                  & "  look_at (0, 0, 0) }" & ASCII.LF
+                  & "rectangle { corner (-1, -1, -1)  edge1 (0, 0, 2)"
+                  & "  edge2 (2, 0, 0)  material matte { color 0.7 } }"
+                  & ASCII.LF
+                  & "rectangle { corner (-0.5, 1, -0.5)  edge1 (1, 0, 0)"
+                  & "  edge2 (0, 0, 1)  material emissive"
+                  & " { color (4, 4, 4) } }" & ASCII.LF);
+      R := Run_Words (Tool_Path, [+"render", +Scene, +"-q", +"-o",
+                                  +File ("fwd-plain.png"),
+                                  +"--save-radiosity", +Solution]);
+      Assert (R.Status = 0, "the solve: " & Text (R));
+      R := Run_Words (Tool_Path, [+"render", +Scene, +"-q", +"-o",
+                                  +File ("fwd-local.png")] & Options);
+      Assert (R.Status = 0, "the local render: " & Text (R));
+      R := Run_Words (Tool_Path, [+"submit", +Scene, +"--engine", +"slurm",
+                                  +"--tasks", +"3", +"--dry-run", +"--dir",
+                                  +Dir, +"-o", +File ("fwd.png")] & Options);
+      Assert (R.Status = 0, "submit with render options: " & Text (R));
+      declare
+         Script : constant String := Bytes (Dir & "/render.sbatch");
+      begin
+         Assert (Contains (Script, "RENDER_OPTIONS=('--load-radiosity' '"
+                           & File ("sub dir/it'\''s.rad") & "' '--spp' '2'"
+                           & " '--tone-map' 'aces' '--exposure' '-0.5'"
+                           & " '--tile-split' 'rows')"),
+                 "every render option, in order, one quoted word each"
+                 & " (the space and the quote kept): " & Script);
+      end;
+      --  The scripts run as Slurm would run them, task after task here.
+      R := Run_Words ("/bin/bash",
+                      [+"-c", +("for k in 0 1 2; do SLURM_ARRAY_TASK_ID=$k"
+                       & " bash " & Dir & "/render.sbatch || echo failed;"
+                       & " done; bash " & Dir & "/merge.sbatch")]);
+      Assert (R.Status = 0 and then not Contains (R, "failed"),
+              "the tasks and the merge: " & Text (R));
+      Assert_Same_Files (File ("fwd-local.png"), File ("fwd.png"),
+                         "the tasks rendered with the options given");
+      Assert (Bytes (File ("fwd-plain.png")) /= Bytes (File ("fwd.png")),
+              "the options change the picture (so they were passed on)");
+      --  What submit cannot pass on, and what render refuses.
+      Expect ("submit " & File ("partial.mdart") & " --engine slurm"
+              & " --tasks 2 --dry-run --dir " & Dir & " --aov albedo", 2,
+              "takes no --aov");
+      Expect ("submit " & File ("partial.mdart") & " --engine slurm"
+              & " --tasks 2 --dry-run --dir " & Dir & " --threads 2", 2,
+              "--cpus-per-task");
+      Expect ("submit " & File ("partial.mdart") & " --engine slurm"
+              & " --tasks 2 --dry-run --dir " & Dir & " --spq 2", 2,
+              "Unrecognized argument --spq");
+   end Test_Submit_Forwards;
+
+   ------------------
+   -- Input digest --
+   ------------------
+
+   type Digest_Case is new Test_Case with null record;
+   type Digest_Access is access all Digest_Case;
+   overriding procedure Register_Tests (T : in out Digest_Case);
+   overriding function Name (T : Digest_Case) return AUnit.Message_String is
+     (AUnit.Format ("Input digest: included files, meshes, MTL, textures"));
+
+   LF : constant Character := ASCII.LF;
+
+   Include_Text : constant String :=
+     "settings { resolution 16 12  samples 1 }" & LF
+     & "camera perspective { position (0, 0.5, 4)  look_at (0, 0, 0) }" & LF;
+   Texture_Text : constant String :=
+     "P3" & LF & "2 2" & LF & "255" & LF
+     & "255 0 0  0 255 0" & LF & "0 0 255  255 255 255" & LF;
+   Changed_Texture : constant String :=
+     Ada.Strings.Fixed.Replace_Slice (Texture_Text, 14, 14, "4");
+   --  The first texel's 255 becomes 254.
+   Mesh_Text    : constant String :=
+     "mtllib frames-dig.mtl" & LF & "v -1 -0.5 0" & LF & "v 1 -0.5 0" & LF
+     & "v 0 1 0" & LF & "usemtl m" & LF & "f 1 2 3" & LF;
+   Library_Text : constant String := "newmtl m" & LF & "Kd 0.8 0.2 0.2" & LF;
+
+   procedure Write_Inputs is
+   begin
+      Write_Text (File ("dig-inc.mdart"), Include_Text);
+      Write_Text (File ("dig-tex.ppm"), Texture_Text);
+      Write_Text (File ("dig-mesh.obj"), Mesh_Text);
+      Write_Text (File ("dig.mtl"), Library_Text);
+   end Write_Inputs;
+   --  The files the scenes below read (beside them).
+
+   procedure Test_Merge_Refuses_Changed_Inputs (T : in out Test_Case'Class)
+   is
+      pragma Unreferenced (T);
+      Scene  : constant String := File ("dig.mdart");
+      Common : constant String := "render " & Scene & " -q --tile 1/2 -o ";
+      type Change is record
+         Name, Text : Unbounded_String;
+      end record;
+      function "+" (S : String) return Unbounded_String
+        renames To_Unbounded_String;
+      Changes : constant array (1 .. 4) of Change :=
+        [(+"dig-inc.mdart", +(Include_Text & "// changed" & LF)),
+         (+"dig-mesh.obj", +(Mesh_Text & "# changed" & LF)),
+         (+"dig.mtl", +(Library_Text & "# changed" & LF)),
+         (+"dig-tex.ppm", +Changed_Texture)];
+      --  Bytes changed, none of the scene file's.
+   begin
+      Write_Inputs;
+      Write_Text (Scene,
+                  "include ""frames-dig-inc.mdart""" & LF
+                  & "material tiled matte { color image"
+                  & " { file ""frames-dig-tex.ppm"" } }" & LF
+                  & "plane { normal (0, 1, 0)  distance -1  material tiled }"
+                  & LF & "mesh { file ""frames-dig-mesh.obj"" }" & LF
+                  & "light point { position (-2, 3, 3)  intensity 20 }"
+                  & LF);
+      Run_OK ("render " & Scene & " -q --tile 0/2 -o "
+              & File ("dig0.mdpart"));
+      Run_OK (Common & File ("dig1.mdpart"));
+      Run_OK ("merge -o " & File ("dig.pfm") & " " & File ("dig0.mdpart")
+              & " " & File ("dig1.mdpart"));
+      for C of Changes loop
+         Write_Text (File (To_String (C.Name)), To_String (C.Text));
+         Run_OK (Common & File ("dig1x.mdpart"));
+         Expect ("merge -o " & File ("digx.pfm") & " " & File ("dig0.mdpart")
+                 & " " & File ("dig1x.mdpart"), 1, "another scene");
+         Write_Inputs;
+      end loop;
+      Run_OK (Common & File ("dig1x.mdpart"));
+      Run_OK ("merge -o " & File ("digx.pfm") & " " & File ("dig0.mdpart")
+              & " " & File ("dig1x.mdpart"));
+      Assert_Same_Files (File ("dig.pfm"), File ("digx.pfm"),
+                         "the inputs restored, the parts merge again");
+   end Test_Merge_Refuses_Changed_Inputs;
+
+   procedure Test_Resume_Refuses_Changed_Texture
+     (T : in out Test_Case'Class)
+   is
+      pragma Unreferenced (T);
+      Scene       : constant String := File ("dig-live.mdart");
+      Out_Picture : constant String := File ("dig-live.png");
+      Command     : constant String :=
+        Tool_Path & " render " & Scene & " -o " & Out_Picture
+        & " --resolution 64x48 --spp 16 --passes 5000 --checkpoint 100 -q";
+      Script      : constant String :=
+        "set -m; rm -f " & Out_Picture & ".mdstate" & LF
+        & Command & " & p=$!; sleep 0.5; kill -INT $p; wait $p;"
+        & " echo interrupted=$?" & LF
+        & "test -f " & Out_Picture & ".mdstate && echo state=kept" & LF
+        & "printf 'P3\n2 2\n255\n9 9 9 9 9 9 9 9 9 9 9 9\n' > "
+        & File ("dig-tex.ppm") & LF
+        & Command & " --resume; echo resumed=$?" & LF
+        & "rm -f " & Out_Picture & ".mdstate" & LF;
+      Args : GNAT.OS_Lib.Argument_List :=
+        [new String'("-c"), new String'(Script)];
+      R : Run_Result;
+   begin
+      Write_Inputs;
+      Write_Text (Scene,
+                  "include ""frames-dig-inc.mdart""" & LF
+                  & "plane { normal (0, 1, 0)  distance -1  material matte"
+                  & " { color image { file ""frames-dig-tex.ppm"" } } }" & LF
+                  & "sphere { radius 0.5 }" & LF
+                  & "light point { position (-2, 3, 3)  intensity 20 }"
+                  & LF);
+      R := Run_Program ("/bin/bash", Args, File ("dig-live.txt"));
+      for A of Args loop
+         GNAT.OS_Lib.Free (A);
+      end loop;
+      Write_Inputs;
+      Assert (Contains (R, "interrupted=130")
+              and then Contains (R, "state=kept"),
+              "the interrupted render keeps its state: " & Text (R));
+      Assert (Contains (R, "resumed=1") and then Contains (R, "another"),
+              "--resume after the texture changed is refused: " & Text (R));
+   end Test_Resume_Refuses_Changed_Texture;
+
+   procedure Test_Radiosity_Refuses_Changed_Texture
+     (T : in out Test_Case'Class)
+   is
+      pragma Unreferenced (T);
+      Scene    : constant String := File ("dig-rad.mdart");
+      Solution : constant String := File ("dig-rad.rad");
+      Common   : constant String :=
+        "render " & Scene & " -q -o " & File ("dig-rad.pfm") & " ";
+      function View (X : String) return String is
+        ("settings { resolution 16 12  samples 1  integrator radiosity"
+         & "  radiosity { patch_size 0.5  gather 2 } }" & LF
+         & "camera perspective { position (" & X & ", 0.5, 4)"
+         & "  look_at (0, 0, 0) }" & LF);
+      --  The settings and a camera at X.
+   begin
+      Write_Inputs;
+      Write_Text (File ("dig-radinc.mdart"), View ("0"));
+      Write_Text (Scene,
+                  "include ""frames-dig-radinc.mdart""" & LF
+                  & "rectangle { corner (-1, -1, -1)  edge1 (0, 0, 2)"
+                  & "  edge2 (2, 0, 0)  material matte { color image"
+                  & " { file ""frames-dig-tex.ppm"" } } }" & LF
+                  & "rectangle { corner (-0.5, 1, -0.5)  edge1 (1, 0, 0)"
+                  & "  edge2 (0, 0, 1)  material emissive"
+                  & " { color (4, 4, 4) } }" & LF);
+      Run_OK (Common & "--save-radiosity " & Solution);
+      Run_OK (Common & "--load-radiosity " & Solution);
+      --  Another view (the camera is in the include): the same solution.
+      Write_Text (File ("dig-radinc.mdart"), View ("1"));
+      Run_OK (Common & "--load-radiosity " & Solution);
+      Write_Text (File ("dig-tex.ppm"), Changed_Texture);
+      Expect (Common & "--load-radiosity " & Solution, 1, "different scene");
+      Write_Inputs;
+   end Test_Radiosity_Refuses_Changed_Texture;
+
+   overriding procedure Register_Tests (T : in out Digest_Case) is
+   begin
+      Register_Routine (T, Test_Merge_Refuses_Changed_Inputs'Access,
+                        "merge refuses a part made after an include, a"
+                        & " mesh, its MTL or a texture changed");
+      Register_Routine (T, Test_Resume_Refuses_Changed_Texture'Access,
+                        "--resume refuses a state made before a texture"
+                        & " changed");
+      Register_Routine (T, Test_Radiosity_Refuses_Changed_Texture'Access,
+                        "--load-radiosity: another view accepted, a"
+                        & " changed texture refused");
+   end Register_Tests;
+
    overriding procedure Register_Tests (T : in out Partial_Case) is
    begin
       Register_Routine (T, Test_Tiles_And_Regions'Access,
@@ -430,6 +690,8 @@ package body Mdart_Cluster_Tests is
                         "--frames with --tile");
       Register_Routine (T, Test_Submit'Access,
                         "submit: the scripts, sbatch's ids and failure");
+      Register_Routine (T, Test_Submit_Forwards'Access,
+                        "submit passes every render option on, quoted");
    end Register_Tests;
 
    function Suite return AUnit.Test_Suites.Access_Test_Suite is
@@ -438,6 +700,7 @@ package body Mdart_Cluster_Tests is
    begin
       Result.Add_Test (Animation_Access'(new Animation_Case));
       Result.Add_Test (Partial_Access'(new Partial_Case));
+      Result.Add_Test (Digest_Access'(new Digest_Case));
       return Result;
    end Suite;
 

@@ -1,4 +1,5 @@
 with Ada.Command_Line;
+with Ada.Environment_Variables;
 with Ada.Exceptions;
 with Ada.Text_IO;
 with GNAT.OS_Lib;
@@ -35,6 +36,10 @@ package body Fuzz_Support is
                                   "crash: "
                                   & Ada.Exceptions.Exception_Information (E));
             GNAT.OS_Lib.OS_Abort;
+         elsif Ada.Environment_Variables.Exists ("FUZZ_VERBOSE") then
+            Ada.Text_IO.Put_Line (Ada.Text_IO.Standard_Error,
+                                  "rejected: "
+                                  & Ada.Exceptions.Exception_Message (E));
          end if;
    end Run;
 

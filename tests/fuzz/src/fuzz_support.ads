@@ -15,6 +15,7 @@ package Fuzz_Support is
    --  with a second argument, a copy of it under that name: the readers
    --  go by the extension, and AFL++'s own input file has none; its -f
    --  option gave no coverage here); abort (SIGABRT) on an unexpected
-   --  exception.
+   --  exception.  With the environment variable FUZZ_VERBOSE set, a clean
+   --  rejection prints its message ("rejected: ...") on standard error.
 
 end Fuzz_Support;
