@@ -491,7 +491,7 @@ def main():
                     help="seconds before a run is stopped")
     ap.add_argument("--scenes", default=",".join(ORDER),
                     help="comma-separated subset of " + ",".join(ORDER))
-    ap.add_argument("--scaling-spp", type=int, default=8,
+    ap.add_argument("--scaling-spp", type=int, default=32,
                     help="samples per pixel of the renders that measure the 2-thread"
                          " speed-up (long enough to time: 1 spp lasts 0.1-0.3 s)")
     ap.add_argument("--no-peers", action="store_true", help="do not run POV-Ray nor Mitsuba")

@@ -254,10 +254,22 @@ package body M_Dart.Radiosity.Files is
          return (R, G, B);
       end Get_Color;
 
-      function Get_Point return Point3D is
+      function Get_Coordinate return LARGE_FLOAT is
          X : constant LARGE_FLOAT := Get_Finite;
-         Y : constant LARGE_FLOAT := Get_Finite;
-         Z : constant LARGE_FLOAT := Get_Finite;
+      begin
+         if abs X > 1.0E30 then
+            Refuse ("not a radiosity file: a corner or normal coordinate is"
+                    & " out of range");
+         end if;
+         return X;
+      end Get_Coordinate;
+      --  Within 1e30, so that the patches' edges, cross products and
+      --  lengths stay finite.
+
+      function Get_Point return Point3D is
+         X : constant LARGE_FLOAT := Get_Coordinate;
+         Y : constant LARGE_FLOAT := Get_Coordinate;
+         Z : constant LARGE_FLOAT := Get_Coordinate;
       begin
          return ConstructPoint3D (X, Y, Z);
       end Get_Point;
@@ -321,7 +333,15 @@ package body M_Dart.Radiosity.Files is
             S.Initial_Patches := Get_Small (0, 100_000_000);
             S.Iterations := Get_Small (0, Unsigned_64 (Natural'Last));
             S.Residual := Get_Finite;
-            S.Solve_Seconds := Duration (Get_Finite);
+            declare
+               Seconds : constant LARGE_FLOAT := Get_Finite;
+            begin
+               if not (Seconds in 0.0 .. 1.0E9) then
+                  Refuse ("not a radiosity file: the solve's time is out of"
+                          & " range");
+               end if;
+               S.Solve_Seconds := Duration (Seconds);
+            end;
             L := new Color_Array (1 .. N);
             for I in 1 .. N loop
                declare

@@ -278,7 +278,8 @@ package body Hardening_Tests is
    procedure Test_Radiosity_Huge_Corner (T : in out Test_Case'Class) is
       pragma Unreferenced (T);
       --  Found by AFL++ (fuzz_radiosity): a solution whose first patch has
-      --  a corner at x = 1e300 overflowed the corner averaging.
+      --  a corner at x = 1e300 overflowed the corner averaging (and a
+      --  patch's lengths), a solve time of 1e300 overflowed Duration.
       Scene    : constant String := Scratch ("hardening_rad.mdart");
       Solution : constant String := Scratch ("hardening_rad.mdrad");
       Picture  : constant String := Scratch ("hardening_rad.pfm");
@@ -312,11 +313,32 @@ package body Hardening_Tests is
       end;
       R := Run ("render " & Scene & " -q -o " & Picture
                 & " --load-radiosity " & Solution);
-      Assert (R.Status in 0 | 1
-              and then not Contains (To_String (R.Output), "internal")
+      Assert (R.Status = 1
+              and then Contains (To_String (R.Output), "out of range")
               and then not Contains (To_String (R.Output), "ERROR"),
-              "a corner at 1e300: exit 0 or 1, no exception:"
+              "a corner at 1e300: refused, no exception:"
               & R.Status'Image & " " & To_String (R.Output));
+      --  The same for the solve's time (it overflowed Duration).
+      R := Run ("render " & Scene & " -q -o " & Picture
+                & " --save-radiosity " & Solution);
+      declare
+         Data : constant String := Read_Text (Solution);
+         Huge : constant String :=
+           Character'Val (16#9C#) & Character'Val (16#75#)
+           & Character'Val (16#00#) & Character'Val (16#88#)
+           & Character'Val (16#3C#) & Character'Val (16#E4#)
+           & Character'Val (16#37#) & Character'Val (16#7E#);
+         First : constant Positive := Data'First + 19 + 8 + 8 + 6 * 8;
+      begin
+         Write_Text (Solution, Data (Data'First .. First - 1) & Huge
+                     & Data (First + 8 .. Data'Last));
+      end;
+      R := Run ("render " & Scene & " -q -o " & Picture
+                & " --load-radiosity " & Solution);
+      Assert (R.Status = 1
+              and then Contains (To_String (R.Output), "time is out of range"),
+              "a solve time of 1e300: refused:" & R.Status'Image & " "
+              & To_String (R.Output));
    end Test_Radiosity_Huge_Corner;
 
    procedure Test_Picture_Size_Limit (T : in out Test_Case'Class) is
