@@ -284,6 +284,32 @@ package body Hardening_Tests is
       Solution : constant String := Scratch ("hardening_rad.mdrad");
       Picture  : constant String := Scratch ("hardening_rad.pfm");
       R        : Run_Result;
+
+      procedure Solve_And_Spoil (Value_At : Natural);
+      --  Solve Scene into Solution, then overwrite the 64-bit value
+      --  Value_At places after the magic line, the hash and the patch
+      --  count with 1e300.
+
+      procedure Solve_And_Spoil (Value_At : Natural) is
+      begin
+         R := Run ("render " & Scene & " -q -o " & Picture
+                   & " --save-radiosity " & Solution);
+         Assert (R.Status = 0, "the solve: " & To_String (R.Output));
+         declare
+            Data : constant String := Read_Text (Solution);
+            Huge : constant String :=
+              --  1e300, a little-endian IEEE 754 double (7E37E43C8800759C)
+              Character'Val (16#9C#) & Character'Val (16#75#)
+              & Character'Val (16#00#) & Character'Val (16#88#)
+              & Character'Val (16#3C#) & Character'Val (16#E4#)
+              & Character'Val (16#37#) & Character'Val (16#7E#);
+            First : constant Positive :=
+              Data'First + 19 + 8 + 8 + Value_At * 8;
+         begin
+            Write_Text (Solution, Data (Data'First .. First - 1) & Huge
+                        & Data (First + 8 .. Data'Last));
+         end;
+      end Solve_And_Spoil;
    begin
       Write_Text (Scene, "settings { resolution 6 4 samples 1 integrator"
                   & " radiosity radiosity { patch_size 2 iterations 4"
@@ -293,24 +319,9 @@ package body Hardening_Tests is
                   & "rectangle { corner (-0.3, 1.9, -0.3) edge1 (0.6, 0, 0)"
                   & " edge2 (0, 0, 0.6) material emissive { color (1, 1, 1)"
                   & " } }" & ASCII.LF);
-      R := Run ("render " & Scene & " -q -o " & Picture
-                & " --save-radiosity " & Solution);
-      Assert (R.Status = 0, "the solve: " & To_String (R.Output));
-      declare
-         Data : constant String := Read_Text (Solution);
-         Huge : constant String :=
-           --  1e300 as a little-endian IEEE 754 double (0x7E37E43C8800759C)
-           Character'Val (16#9C#) & Character'Val (16#75#)
-           & Character'Val (16#00#) & Character'Val (16#88#)
-           & Character'Val (16#3C#) & Character'Val (16#E4#)
-           & Character'Val (16#37#) & Character'Val (16#7E#);
-         First : constant Positive := Data'First + 19 + 8 + 8 + 7 * 8;
-         --  The magic line, the hash, the patch count, 7 header values:
-         --  the first patch's first corner's x.
-      begin
-         Write_Text (Solution, Data (Data'First .. First - 1) & Huge
-                     & Data (First + 8 .. Data'Last));
-      end;
+      Solve_And_Spoil (Value_At => 7);
+      --  The magic line, the hash, the patch count, 7 header values: the
+      --  first patch's first corner's x.
       R := Run ("render " & Scene & " -q -o " & Picture
                 & " --load-radiosity " & Solution);
       Assert (R.Status = 1
@@ -318,21 +329,9 @@ package body Hardening_Tests is
               and then not Contains (To_String (R.Output), "ERROR"),
               "a corner at 1e300: refused, no exception:"
               & R.Status'Image & " " & To_String (R.Output));
-      --  The same for the solve's time (it overflowed Duration).
-      R := Run ("render " & Scene & " -q -o " & Picture
-                & " --save-radiosity " & Solution);
-      declare
-         Data : constant String := Read_Text (Solution);
-         Huge : constant String :=
-           Character'Val (16#9C#) & Character'Val (16#75#)
-           & Character'Val (16#00#) & Character'Val (16#88#)
-           & Character'Val (16#3C#) & Character'Val (16#E4#)
-           & Character'Val (16#37#) & Character'Val (16#7E#);
-         First : constant Positive := Data'First + 19 + 8 + 8 + 6 * 8;
-      begin
-         Write_Text (Solution, Data (Data'First .. First - 1) & Huge
-                     & Data (First + 8 .. Data'Last));
-      end;
+      --  The same for the solve's time, the 7th header value (it
+      --  overflowed Duration).
+      Solve_And_Spoil (Value_At => 6);
       R := Run ("render " & Scene & " -q -o " & Picture
                 & " --load-radiosity " & Solution);
       Assert (R.Status = 1
