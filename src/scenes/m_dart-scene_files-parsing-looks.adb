@@ -470,7 +470,8 @@ package body M_Dart.Scene_Files.Parsing.Looks is
             begin
                Fail_Here (P, "unknown material '" & Name & "'"
                           & (if Hint /= "" or else Kind_Hint = "" then Hint
-                             else " (an inline material is written: "
+                             else " (did you mean '" & Kind_Hint
+                             & "'? an inline material is written: "
                              & "material " & Kind_Hint & " { ... })"));
             end;
          end if;

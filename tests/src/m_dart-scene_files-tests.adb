@@ -1095,8 +1095,9 @@ package body M_Dart.Scene_Files.Tests is
                     & "kinds are matte, phong, reflective, mirror, glossy, "
                     & "glass, metal, plastic and emissive");
       Expect_Error ("sphere { material glas }",
-                    "t.mdart:1:19: error: unknown material 'glas' (an inline"
-                    & " material is written: material glass { ... })");
+                    "t.mdart:1:19: error: unknown material 'glas' (did you"
+                    & " mean 'glass'? an inline material is written: "
+                    & "material glass { ... })");
       Expect_Error ("material glass glass { } sphere { material glas }",
                     "t.mdart:1:44: error: unknown material 'glas' (did you "
                     & "mean 'glass'?)");
