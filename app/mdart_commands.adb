@@ -395,8 +395,8 @@ package body Mdart_Commands is
          Integer, Convert => To_Seed, Default_Val => -1);
 
       package Integrator is new Parse_Option
-        (Parser, "", "--integrator", "raycast (the one there is yet),"
-         & " whitted, arealight, path, ao, radiosity",
+        (Parser, "", "--integrator", "raycast, whitted, arealight,"
+         & " path, ao, radiosity; default: the scene's, or path",
          Integrator_Option, Convert => To_Integrator, Default_Val => Unset);
 
       package Sampler is new Parse_Option
@@ -467,7 +467,7 @@ package body Mdart_Commands is
 
       package Tile is new Parse_Option
         (Parser, "", "--tile", "render only tile K of N (from 0; bands of"
-         & " whole rows) and write a partial render (MDPART) for mdart"
+         & " whole rows, see --tile-split) and write a partial render (MDPART) for mdart"
          & " merge",
          Tile_Option, Convert => To_Tile, Default_Val => (others => <>));
 
